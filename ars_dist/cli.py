@@ -46,6 +46,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--seeds", help="FIRST:LAST, inclusive; overrides --episodes")
     e.add_argument("--controllers",
                    help="comma-separated: ars,idm,glosa (default: ars,idm for a run, idm for a config)")
+    e.add_argument("--policy", dest="policies", action="append", default=[], metavar="LABEL=FILE",
+                   help="also evaluate an MLP policy file of another library (ars_dist.mlp_policy) as LABEL")
     e.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     e.add_argument("--workers", type=int)
     e.add_argument("--address")
@@ -57,6 +59,8 @@ def _parser() -> argparse.ArgumentParser:
     sw = sub.add_parser("sweep", help="train and evaluate a grid of configs on one pool; write the results table")
     sw.add_argument("sweep_file", type=Path)
     sw.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    sw.add_argument("--grid", action="append", default=[], metavar="KEY=[V1,V2]",
+                    help="replace or add a grid axis, e.g. seed=[0,1]")
     sw.add_argument("--out", type=Path, help="sweep directory (default runs/sweeps/<name>)")
     sw.add_argument("--workers", type=int)
     sw.add_argument("--address")
@@ -192,6 +196,29 @@ def _parse_seeds(text: str) -> list[int]:
     return list(range(a, b + 1))
 
 
+def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any]:
+    """`--policy LABEL=FILE` → {label: MLPSpec}, each file read and checked before any Ray start."""
+    from ars_dist import mlp_policy
+
+    external: dict[str, Any] = {}
+    for item in policies:
+        label, sep, file = item.partition("=")
+        if not sep or not file:
+            raise BadInput(f"--policy expects LABEL=FILE, got '{item}'")
+        if not mlp_policy.LABEL_PATTERN.match(label) or label in KNOWN_CONTROLLERS or label in external:
+            raise BadInput(f"--policy: label '{label}' must be new (not {', '.join(KNOWN_CONTROLLERS)}) and match "
+                           f"{mlp_policy.LABEL_PATTERN.pattern}")
+        try:
+            external[label] = mlp_policy.load(Path(file))
+        except mlp_policy.MLPFileError as err:
+            raise BadInput(str(err)) from None
+    for c in controllers:
+        if c not in KNOWN_CONTROLLERS and c not in external:
+            raise BadInput(f"--controllers: unknown controller '{c}' (choose from {', '.join(KNOWN_CONTROLLERS)}"
+                           " or a --policy label)")
+    return external
+
+
 def cmd_eval(args: argparse.Namespace) -> int:
     _positive(args.workers, "--workers")
     _positive(args.episodes, "--episodes")
@@ -207,18 +234,25 @@ def cmd_eval(args: argparse.Namespace) -> int:
             config = config.replace(**config_mod.parse_overrides(args.overrides))
         default_controllers = "ars,idm"
     controllers = [c.strip() for c in (args.controllers or default_controllers).split(",") if c.strip()]
-    for c in controllers:
-        if c not in KNOWN_CONTROLLERS:
-            raise BadInput(f"--controllers: unknown controller '{c}' (choose from {', '.join(KNOWN_CONTROLLERS)})")
     if "ars" in controllers and snapshot is None:
         raise BadInput("--controllers ars needs a run directory or policy file, not a config")
+    external = _load_external(args.policies, controllers)
+    if args.controllers is None:  # the policy files go before IDM, the reference, as ARS does
+        controllers = [c for c in controllers if c != "idm"] + list(external) + ["idm"]
+    else:
+        controllers += [label for label in external if label not in controllers]
     seeds = _parse_seeds(args.seeds) if args.seeds else evaluation.eval_seeds(config, args.episodes)
     if args.json_out is not None and not args.json_out.parent.exists():
         raise BadInput(f"--json: directory {args.json_out.parent} does not exist")
     _check_env_factory(config)
     pool = _start_pool(config, args.workers, args.address)
+    expected = pool.observation_names_for(config)
+    for label, spec in external.items():
+        if list(spec.observation_names) != expected:
+            raise BadInput(f"--policy {label}: the file's observation layout ({len(spec.observation_names)} values) "
+                           f"is not this scenario's ({len(expected)}: n = {config.scenario.platoon.hdvs} HDVs)")
     params = snapshot.params() if snapshot is not None else None
-    results = evaluation.evaluate(pool, controllers, seeds, params)
+    results = evaluation.evaluate(pool, controllers, seeds, params, external=external)
     doc = evaluation.report(config, seeds, results)
     if args.json_out is not None:
         run_files.atomic_write_bytes(args.json_out, json.dumps(doc, indent=1).encode())
@@ -252,12 +286,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from ars_dist import sweep as sweep_mod
 
     _positive(args.workers, "--workers")
-    sweep = sweep_mod.load_sweep(args.sweep_file, args.overrides)
+    sweep = sweep_mod.load_sweep(args.sweep_file, args.overrides, args.grid)
     for cell in sweep.cells:
         _check_env_factory(cell.config)
     out = args.out or Path("runs") / "sweeps" / sweep.name
+    done = sweep_mod.finished_cells(sweep, out)
     pool = _start_pool(sweep.base, args.workers, args.address)
-    done = sum((out / "cells" / c.cell_id / "result.json").exists() for c in sweep.cells)
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells ({done} already finished), {sweep.parallel} at a time on "
           f"{len(pool.actors)} workers → {out}", file=sys.stderr, flush=True)
     sweep_mod.run(sweep, pool, out)

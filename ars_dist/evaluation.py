@@ -7,6 +7,7 @@ from typing import Any
 import numpy as np
 
 from ars_dist.config import Config
+from ars_dist.mlp_policy import MLPSpec
 from ars_dist.pool import WorkerPool
 
 VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "cross_s")
@@ -76,12 +77,15 @@ def improvement(results: dict[str, dict[str, Any]], baseline: str = "idm") -> No
 def run_episodes(
     pool: WorkerPool, controllers: list[str], seeds: list[int],
     params: tuple[np.ndarray, np.ndarray, np.ndarray] | None, record: bool = False,
-    config: Config | None = None,
+    config: Config | None = None, external: dict[str, MLPSpec] | None = None,
 ) -> list[dict[str, Any]]:
     """All (controller, seed) episodes in one parallel map, controller-major; the raw episode infos.
-    `config` (default: the pool's) is the scenario and MDP the episodes run in."""
+    `config` (default: the pool's) is the scenario and MDP the episodes run in; `external` maps the
+    labels of policy files from other libraries (also listed in `controllers`) to their specs."""
     data = None if config is None else config.to_dict()
-    tasks = [{"controller": c, "seed": s, "record": record, "config": data} for c in controllers for s in seeds]
+    arrays = {label: spec.to_arrays() for label, spec in (external or {}).items()}
+    tasks = [{"controller": c, "seed": s, "record": record, "config": data, "policy": arrays.get(c)}
+             for c in controllers for s in seeds]
     infos, _ = pool.map("run_episode", params, tasks,
                         describe=lambda t: f"evaluation episode ({t['controller']}, seed {t['seed']})")
     return infos
@@ -98,9 +102,11 @@ def summarise_by_controller(controllers: list[str], infos: list[dict[str, Any]])
 def evaluate(
     pool: WorkerPool, controllers: list[str], seeds: list[int],
     params: tuple[np.ndarray, np.ndarray, np.ndarray] | None, config: Config | None = None,
+    external: dict[str, MLPSpec] | None = None,
 ) -> dict[str, dict[str, Any]]:
     """Per controller the means and episodes, all controllers on the same seeds."""
-    return summarise_by_controller(controllers, run_episodes(pool, controllers, seeds, params, config=config))
+    infos = run_episodes(pool, controllers, seeds, params, config=config, external=external)
+    return summarise_by_controller(controllers, infos)
 
 
 def report(config: Config, seeds: list[int], results: dict[str, dict[str, Any]]) -> dict[str, Any]:

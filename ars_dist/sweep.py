@@ -58,7 +58,22 @@ def _cell_id(values: dict[str, Any]) -> str:
     return "__".join(parts).replace("/", "-").replace(" ", "") or "base"
 
 
-def load_sweep(path: Path, overrides: list[str] | None = None) -> Sweep:
+def _grid_overrides(items: list[str], grid: dict[str, Any]) -> dict[str, Any]:
+    """`KEY=[v1, v2]` (YAML/JSON list) replaces or adds a grid axis, e.g. `seed=[0,1]` for fewer seeds."""
+    out = dict(grid)
+    for item in items:
+        key, sep, text = item.partition("=")
+        try:
+            values = yaml.safe_load(text) if sep else None
+        except yaml.YAMLError:
+            values = None
+        if not key or not isinstance(values, list) or not values:
+            raise ConfigError(f"--grid expects KEY=[VALUE, …] with a non-empty list, got '{item}'")
+        out[key] = values
+    return out
+
+
+def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] | None = None) -> Sweep:
     try:
         data = yaml.safe_load(path.read_text())
     except OSError as err:
@@ -75,12 +90,13 @@ def load_sweep(path: Path, overrides: list[str] | None = None) -> Sweep:
     base_path = (path.parent / data["base"]).resolve()
     common = [f"{k}={json.dumps(v)}" for k, v in (data.get("set") or {}).items()] + list(overrides or [])
     base = load(base_path, common)
-    grid = data.get("grid") or {}
-    if not isinstance(grid, dict) or not all(isinstance(v, list) and v for v in grid.values()):
+    axes = data.get("grid") or {}
+    if not isinstance(axes, dict) or not all(isinstance(v, list) and v for v in axes.values()):
         raise ConfigError(f"{path}: sweep key 'grid' must map dotted config keys to non-empty lists")
+    axes = _grid_overrides(list(grid or []), axes)
     cells = []
-    for combo in itertools.product(*grid.values()):
-        values = dict(zip(grid.keys(), combo, strict=True))
+    for combo in itertools.product(*axes.values()):
+        values = dict(zip(axes.keys(), combo, strict=True))
         try:
             config = base.replace(**values)
         except ConfigError as err:
@@ -108,7 +124,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     cell_dir = out / "cells" / cell.cell_id
     result_path = cell_dir / "result.json"
     if result_path.exists():
-        return json.loads(result_path.read_text())
+        return json.loads(result_path.read_text())  # checked against the cell's config by finished_cells
     run_path = cell_dir / "run"
     if run_path.exists():  # an interrupted cell: train it again from scratch (bit-identical anyway)
         import shutil
@@ -144,8 +160,26 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     return result
 
 
+def finished_cells(sweep: Sweep, out: Path) -> int:
+    """How many cells a re-run will skip; refuses results made with another config (e.g. another --set)."""
+    done = 0
+    for cell in sweep.cells:
+        path = out / "cells" / cell.cell_id / "result.json"
+        if path.exists():
+            try:
+                sha = json.loads(path.read_text()).get("config_sha256")
+            except (OSError, ValueError):
+                raise ConfigError(f"{path} is unreadable; remove it to train that cell again") from None
+            if sha != cell.config.sha256():
+                raise ConfigError(f"{path} was made with another config than this sweep's cell {cell.cell_id}; "
+                                  "use another --out or remove it")
+            done += 1
+    return done
+
+
 def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     """Every cell (finished ones are read back), `sweep.parallel` trainings at a time on `pool`."""
+    finished_cells(sweep, out)
     out.mkdir(parents=True, exist_ok=True)
     baselines: dict[str, Any] = {}
     lock = threading.Lock()

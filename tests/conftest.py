@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import pytest
@@ -29,9 +30,11 @@ def ray_local(scenario_cache: Path, tmp_path_factory: pytest.TempPathFactory):
     # Ray workers inherit the raylet's environment: let them import the fault-injection envs in tests/.
     os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(Path(__file__).resolve().parents[1]),
                                                              os.environ.get("PYTHONPATH")]))
+    temp_dir = Path("/tmp") / f"ars-dist-test-ray-{os.getpid()}"
     ray.init(
         address="local", num_cpus=2, include_dashboard=False, object_store_memory=256 * 1024**2,
-        _temp_dir=str(Path("/tmp") / f"ars-dist-test-ray-{os.getpid()}"), log_to_driver=False,
+        _temp_dir=str(temp_dir), log_to_driver=False,
     )
     yield ray
     ray.shutdown()
+    shutil.rmtree(temp_dir, ignore_errors=True)  # the session's logs and sockets: tests leave nothing behind

@@ -78,3 +78,23 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
 
 def test_smoothing_is_the_papers() -> None:
     assert report.smooth([10.0, 0.0, 0.0]) == [10.0, 8.0, 6.4]
+
+
+def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
+    spec = tmp_path / "tiny.yaml"
+    spec.write_text(SWEEP.format(base=Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"))
+    sw = sweep.load_sweep(spec, grid=["seed=[3]", "scenario.platoon.hdvs=[1, 2]"])
+    assert [c.cell_id for c in sw.cells] == ["seed=3__hdvs=1", "seed=3__hdvs=2"]
+    assert sw.cells[1].config.scenario.platoon.hdvs == 2 and sw.cells[1].config.seed == 3
+    with pytest.raises(sweep.ConfigError, match=r"--grid expects KEY=\[VALUE, …\] with a non-empty list, got 'seed=3'"):
+        sweep.load_sweep(spec, grid=["seed=3"])
+    # A finished cell made with another config (here: 1 iteration more) is refused, not silently reused.
+    out = tmp_path / "out"
+    cell = sw.cells[0]
+    (out / "cells" / cell.cell_id).mkdir(parents=True)
+    other = cell.config.replace(**{"ars.iterations": 2})
+    (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": other.sha256()}))
+    with pytest.raises(sweep.ConfigError, match=r"result.json was made with another config than this sweep's cell"):
+        sweep.finished_cells(sw, out)
+    (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": cell.config.sha256()}))
+    assert sweep.finished_cells(sw, out) == 1

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ars_dist.config import Config, canonical_json, from_dict
+from ars_dist.mlp_policy import MLPPolicy, MLPSpec
 from ars_dist.policy import LinearPolicy
 from ars_dist.running_stats import RunningStats
 from workers.env_factory import resolve
@@ -99,7 +100,9 @@ class RolloutWorker:
         start = time.perf_counter()
         _config, env = self._context(task)
         controller = task["controller"]
-        if controller == "ars":
+        if task.get("policy") is not None:  # a policy file of another library (see ars_dist.mlp_policy)
+            rollout = run_rollout(env, task["seed"], MLPPolicy(MLPSpec.from_arrays(task["policy"], controller)))
+        elif controller == "ars":
             if params is None:
                 raise ValueError("controller 'ars' needs a policy")
             rollout = run_rollout(env, task["seed"], LinearPolicy(*params))
