@@ -44,21 +44,25 @@ def _rows(run_dir: Path) -> list[dict[str, Any]]:
 
 
 def training_curves(runs: dict[str, list[Path]], path: Path) -> None:
-    """One panel per group; inside it one smoothed curve per training seed."""
+    """One panel per group (up to 4 a row); inside it one smoothed curve per training seed."""
     plt = _plt()
-    fig, axes = plt.subplots(1, len(runs), figsize=(6 * len(runs), 4), squeeze=False)
-    for ax, (title, dirs) in zip(axes[0], runs.items(), strict=True):
+    cols = min(4, len(runs))
+    rows_n = -(-len(runs) // cols)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(5 * cols, 3.6 * rows_n), squeeze=False)
+    for ax, (title, dirs) in zip(axes.flat, runs.items(), strict=False):
         for run_dir in dirs:
             rows = _rows(run_dir)
             it = [r["iteration"] for r in rows]
-            ax.plot(it, smooth([r["reward_mean"] for r in rows]), lw=1.2, label=run_dir.parent.name
-                    if run_dir.name == "run" else run_dir.name)
-        ax.set_title(title)
+            name = run_dir.parent.name if run_dir.name == "run" else run_dir.name
+            ax.plot(it, smooth([r["reward_mean"] for r in rows]), lw=1.2, label=name.split("__")[-1])
+        ax.set_title(title, fontsize=9)
         ax.set_xlabel("iteration")
         ax.set_ylabel("mean rollout return (smoothed)")
         ax.grid(alpha=0.3)
-        if len(dirs) > 1:
-            ax.legend(fontsize=7)
+        if 1 < len(dirs) <= 7:
+            ax.legend(fontsize=6)
+    for ax in list(axes.flat)[len(runs):]:
+        ax.set_visible(False)
     fig.tight_layout()
     fig.savefig(path, dpi=FIG_DPI)
     plt.close(fig)
@@ -70,32 +74,42 @@ def _trajectories(pool: WorkerPool, snap: PolicySnapshot, seed: int) -> dict[str
     return {info["controller"]: info for info in infos}
 
 
-def time_space(episodes: dict[str, dict[str, Any]], lane_length: float, path: Path) -> None:
+def time_space(rows: list[dict[str, dict[str, Any]]], lane_length: float, path: Path) -> None:
+    """One row of panels per entry of `rows` (e.g. ARS next to IDM on one seed)."""
     plt = _plt()
-    fig, axes = plt.subplots(1, len(episodes), figsize=(6 * len(episodes), 4.5), squeeze=False, sharey=True)
+    cols = max(len(r) for r in rows)
+    fig, axes = plt.subplots(len(rows), cols, figsize=(6 * cols, 4.5 * len(rows)), squeeze=False,
+                             sharex="row", sharey=True)
     scatter = None
-    for ax, (name, info) in zip(axes[0], episodes.items(), strict=True):
-        records = info.get("decision_records", [])
-        t0 = records[0]["sim_time"] if records else 0.0
-        for vid in [v["id"] for v in records[0]["vehicles"]] if records else []:
-            pts = [(r["sim_time"] - t0, v["position"], v["speed"]) for r in records for v in r["vehicles"]
-                   if v["id"] == vid and 0.0 < v["position"] < lane_length]
-            if pts:
-                t, x, s = np.array(pts).T
-                scatter = ax.scatter(t, x, c=s, cmap="viridis", vmin=0, vmax=14, s=4)
-        phases = [(r["sim_time"] - t0, r["signal_phase"]) for r in records]
-        for (ta, pa), (tb, _pb) in zip(phases, phases[1:], strict=False):
-            colour = _SIGNAL_COLOURS["G" if pa == 0 else "y" if pa == 1 else "r"]
-            ax.plot([ta, tb], [lane_length, lane_length], color=colour, lw=5, solid_capstyle="butt")
-        ax.set_title(f"{name.upper()}: energy {info['energy_per_vehicle_wh']:.1f} Wh/veh, "
-                     f"delay {info['delay_per_vehicle_s']:.1f} s/veh", fontsize=9)
-        ax.set_xlabel("time since the platoon entered (s)")
-        ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("position on the approach (m); signal at the stop line")
+    for row_axes, episodes in zip(axes, rows, strict=True):
+        for ax, (name, info) in zip(row_axes, episodes.items(), strict=False):
+            scatter = _time_space_panel(ax, name, info, lane_length) or scatter
+        row_axes[0].set_ylabel("position on the approach (m); signal at the stop line")
     if scatter is not None:
-        fig.colorbar(scatter, ax=axes[0].tolist(), label="speed (m/s)")
+        fig.colorbar(scatter, ax=axes.ravel().tolist(), label="speed (m/s)")
     fig.savefig(path, dpi=FIG_DPI)
     plt.close(fig)
+
+
+def _time_space_panel(ax, name: str, info: dict[str, Any], lane_length: float):
+    records = info.get("decision_records", [])
+    t0 = records[0]["sim_time"] if records else 0.0
+    scatter = None
+    for vid in [v["id"] for v in records[0]["vehicles"]] if records else []:
+        pts = [(r["sim_time"] - t0, v["position"], v["speed"]) for r in records for v in r["vehicles"]
+               if v["id"] == vid and 0.0 < v["position"] < lane_length]
+        if pts:
+            t, x, s = np.array(pts).T
+            scatter = ax.scatter(t, x, c=s, cmap="viridis", vmin=0, vmax=14, s=4)
+    phases = [(r["sim_time"] - t0, r["signal_phase"]) for r in records]
+    for (ta, pa), (tb, _pb) in zip(phases, phases[1:], strict=False):
+        colour = _SIGNAL_COLOURS["G" if pa == 0 else "y" if pa == 1 else "r"]
+        ax.plot([ta, tb], [lane_length, lane_length], color=colour, lw=5, solid_capstyle="butt")
+    ax.set_title(f"{name}: energy {info['energy_per_vehicle_wh']:.1f} Wh/veh, "
+                 f"delay {info['delay_per_vehicle_s']:.1f} s/veh", fontsize=9)
+    ax.set_xlabel("time since the platoon entered (s)")
+    ax.grid(alpha=0.3)
+    return scatter
 
 
 def controller_bars(results: dict[str, dict[str, Any]], path: Path, title: str = "") -> None:
@@ -117,19 +131,38 @@ def controller_bars(results: dict[str, dict[str, Any]], path: Path, title: str =
     plt.close(fig)
 
 
-def _sweep_bars(rows: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
-    """Bar-chart input from the sweep table: ARS per grid point, then the baselines of the first row."""
-    bars: dict[str, dict[str, Any]] = {}
-    for row in rows:
-        label = ", ".join(str(v if not isinstance(v, dict) else "/".join(map(str, v.values())))
-                          for k, v in row.items() if "." in k and not k.startswith(("ars_", "idm_", "glosa_")))
-        bars[f"ars {label}".strip()] = {"energy_per_vehicle_wh": row.get("ars_energy_wh"),
-                                        "delay_per_vehicle_s": row.get("ars_delay_s")}
-    for base in ("idm", "glosa"):
-        if rows and rows[0].get(f"{base}_energy_wh") is not None:
-            bars[base] = {"energy_per_vehicle_wh": rows[0][f"{base}_energy_wh"],
-                          "delay_per_vehicle_s": rows[0][f"{base}_delay_s"]}
-    return bars
+def _axis_label(row: dict[str, Any]) -> str:
+    """The grid point of a sweep-table row, e.g. "weights=1.0/6.0" or "hdvs=3"."""
+    parts = [f"{k.split('.')[-1]}=" + ("/".join(map(str, v.values())) if isinstance(v, dict) else str(v))
+             for k, v in row.items() if "." in k and not k.startswith(("ars_", "idm_", "glosa_"))]
+    return ", ".join(parts) or "all"
+
+
+def grid_bars(rows: list[dict[str, Any]], controllers: list[str], path: Path) -> None:
+    """Per grid point (a sweep-table row) one bar per controller, each with the baselines of its own
+    scenario (paper Fig. 8 for the platoon sweep); ARS's error bar is the std over training seeds."""
+    plt = _plt()
+    labels = [_axis_label(r) for r in rows]
+    x = np.arange(len(rows))
+    width = 0.8 / max(1, len(controllers))
+    fig, axes = plt.subplots(2, 1, figsize=(max(8, 1.1 * len(rows) + 3), 7), sharex=True)
+    for ax, short, label in ((axes[0], "delay_s", "delay per vehicle (s)"),
+                             (axes[1], "energy_wh", "energy per vehicle (Wh)")):
+        for i, c in enumerate(controllers):
+            means = [r.get(f"{c}_{short}") for r in rows]
+            errs = [r.get(f"{c}_{short}_std_over_seeds") or 0.0 for r in rows]
+            colour = {"idm": "#7f7f7f", "glosa": "#ff7f0e"}.get(c, "#1f77b4")
+            ax.bar(x + (i - (len(controllers) - 1) / 2) * width, [m if m is not None else np.nan for m in means],
+                   width, yerr=errs if c == "ars" else None, capsize=3, color=colour, label=c)
+        ax.set_ylabel(label)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[1].set_xticks(x, labels, rotation=30 if len(rows) > 4 else 0, ha="right" if len(rows) > 4 else "center",
+                       fontsize=8)
+    fig.suptitle("mean over training seeds per grid point (ARS error bar: std over seeds)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=FIG_DPI)
+    plt.close(fig)
 
 
 def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
@@ -147,7 +180,8 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
     seed = results["ars"]["episodes"][0]["seed"] if "ars" in results else snap.config.eval.seeds_from
     trajectories = _trajectories(pool, snap, seed)
     controller_bars(results, out / "controllers.png")
-    time_space(trajectories, snap.config.scenario.lane_length, out / "timespace.png")
+    named = {name.upper(): info for name, info in trajectories.items()}
+    time_space([named], snap.config.scenario.lane_length, out / "timespace.png")
     lines = [
         f"# Report: {snap.config.name} ({run_dir})", "",
         f"Iteration {snap.iteration}, config sha256 `{snap.config.sha256()[:16]}`.", "",
@@ -166,26 +200,37 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
     out = sweep_dir / "report"
     out.mkdir(exist_ok=True)
     doc = json.loads((sweep_dir / "results.json").read_text())
-    groups: dict[str, list[Path]] = {}
+    groups: dict[str, list[dict[str, Any]]] = {}
     for cell in doc["cells"]:
-        key = ", ".join(f"{k}={v}" for k, v in cell["values"].items() if k != "seed") or doc["sweep"]
-        groups.setdefault(key, []).append(sweep_dir / "cells" / cell["cell"] / "run")
-    shown = dict(list(groups.items())[:6])  # a readable figure; the table holds every group
-    training_curves(shown, out / "training.png")
-    first = doc["cells"][0]
-    controller_bars(_sweep_bars(doc["rows"]), out / "controllers.png",
-                    title="mean over training seeds (ARS per grid point; baselines of the first)")
-    run_dir = sweep_dir / "cells" / first["cell"] / "run"
-    snap = load_snapshot(run_dir)
-    trajectories = _trajectories(pool, snap, snap.config.eval.seeds_from)
-    time_space(trajectories, snap.config.scenario.lane_length, out / "timespace.png")
+        key = ", ".join(f"{k.split('.')[-1]}={_value(v)}" for k, v in cell["values"].items() if k != "seed")
+        groups.setdefault(key or doc["sweep"], []).append(cell)
+    training_curves({k: [sweep_dir / "cells" / c["cell"] / "run" for c in cells] for k, cells in groups.items()},
+                    out / "training.png")
+    controllers = [c for c in ("ars", "idm", "glosa") if any(f"{c}_energy_wh" in r for r in doc["rows"])]
+    grid_bars(doc["rows"], controllers, out / "grid.png")
+    # Time–space: the first training seed of up to three groups (first, middle, last), each next to IDM
+    # in its own scenario, on the first evaluation seed.
+    names = list(groups)
+    picked = [names[i] for i in sorted({0, len(names) // 2, len(names) - 1})]
+    rows, seed = [], None
+    for name in picked:
+        snap = load_snapshot(sweep_dir / "cells" / groups[name][0]["cell"] / "run")
+        seed = snap.config.eval.seeds_from
+        episodes = _trajectories(pool, snap, seed)
+        rows.append({f"ARS {name}".strip(): episodes["ars"], "IDM": episodes["idm"]})
+    time_space(rows, snap.config.scenario.lane_length, out / "timespace.png")
     table = (sweep_dir / "results.md").read_text().split("\n", 2)[-1]
     lines = [
         f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
         "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
-        "## Controllers", "", "![controllers](controllers.png)", "",
-        f"## Time–space diagram (cell {first['cell']}, seed {snap.config.eval.seeds_from})", "",
+        "## Controllers per grid point", "", "![controllers per grid point](grid.png)", "",
+        f"## Time–space diagrams (first training seed of {', '.join(picked)}; evaluation seed {seed})", "",
+        "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",
         "![time-space](timespace.png)", "",
     ]
     (out / "README.md").write_text("\n".join(lines))
     return out
+
+
+def _value(v: Any) -> str:
+    return "/".join(map(str, v.values())) if isinstance(v, dict) else str(v)

@@ -3,7 +3,7 @@ its actor as an ars-dist MLP policy file, so `ars-dist eval` compares it with AR
 same held-out seeds.
 
     pip install -e '.[ppo]'
-    python -m workers.ppo_example configs/quickstart.yaml --timesteps 20000 --out runs/ppo
+    python -m workers.ppo_example configs/quickstart.yaml --timesteps 50000 --out runs/ppo
     ars-dist eval runs/quickstart --policy ppo=runs/ppo/ppo_policy.npz --controllers ars,idm,glosa --episodes 25
 
 One process, one simulation, no Ray: this is what another library sees of our MDP. The export is checked
@@ -68,7 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m workers.ppo_example", description=__doc__.split("\n\n")[0])
     p.add_argument("config", type=Path)
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
-    p.add_argument("--timesteps", type=int, default=20000, help="PPO decision steps (default 20000)")
+    p.add_argument("--timesteps", type=int, default=50000, help="PPO decision steps (default 50000)")
     p.add_argument("--out", type=Path, default=Path("runs/ppo"))
     args = p.parse_args(argv)
     try:
