@@ -255,7 +255,7 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
     for c in sweep.controllers:
         head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)"]
         if c != "idm" and "idm" in sweep.controllers:
-            head.append(f"{c} energy saved")
+            head += [f"{c} energy saved", f"{c} delay saved"]
     lines = [f"# Sweep {sweep.name}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
     def fmt(x: Any, pct: bool = False) -> str:
@@ -270,6 +270,6 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
         for c in sweep.controllers:
             cells += [fmt(row.get(f"{c}_energy_wh")), fmt(row.get(f"{c}_delay_s"))]
             if c != "idm" and "idm" in sweep.controllers:
-                cells.append(fmt(row.get(f"{c}_energy_saved_pct"), pct=True))
+                cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
