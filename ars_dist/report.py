@@ -48,7 +48,7 @@ def training_curves(runs: dict[str, list[Path]], path: Path) -> None:
     plt = _plt()
     cols = min(4, len(runs))
     rows_n = -(-len(runs) // cols)
-    fig, axes = plt.subplots(rows_n, cols, figsize=(5 * cols, 3.6 * rows_n), squeeze=False)
+    fig, axes = plt.subplots(rows_n, cols, figsize=(max(6.0, 5.0 * cols), 3.6 * rows_n), squeeze=False)
     for ax, (title, dirs) in zip(axes.flat, runs.items(), strict=False):
         for run_dir in dirs:
             rows = _rows(run_dir)
