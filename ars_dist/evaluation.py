@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Any
 
 import numpy as np
@@ -125,6 +126,14 @@ def _pm(res: dict[str, Any], key: str, digits: int = 2) -> str:
     return f"{st['mean']:.{digits}f}" + ("" if st["ci95"] is None else f" ± {st['ci95']:.{digits}f}")
 
 
+def _episodes(episodes: list[dict[str, Any]]) -> str:
+    """The episode count, and how many did not end with the platoon across (their energy and delay are
+    those of a platoon still short of the line, so not comparable)."""
+    reasons = Counter(e.get("ended_by") for e in episodes if e.get("ended_by") not in (None, "crossed"))
+    text = ", ".join(f"{n} {reason}" for reason, n in sorted(reasons.items()))
+    return f"{len(episodes)}" + (f" (not across: {text})" if text else "")
+
+
 def markdown_table(results: dict[str, dict[str, Any]]) -> str:
     """Table II style: per controller delay and energy per vehicle (mean ± 95 % CI), stops, and the
     energy saving vs IDM (the paper's "Imp.")."""
@@ -141,6 +150,6 @@ def markdown_table(results: dict[str, dict[str, Any]]) -> str:
         lines.append(
             f"| {name} | {_pm(res, 'delay_per_vehicle_s')} | {_pm(res, 'energy_per_vehicle_wh')} | "
             f"{'–' if imp is None else f'{imp:.1f}%'} | {_fmt(res.get('stops_per_vehicle'))} | "
-            f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {len(res['episodes'])} |"
+            f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {_episodes(res['episodes'])} |"
         )
     return "\n".join(lines)

@@ -39,3 +39,11 @@ def test_summary_and_improvement_by_hand() -> None:
     assert results["idm"]["improvement_vs_idm_pct"]["energy_per_vehicle_wh"] == 0.0
     table = markdown_table(results)
     assert "| ars | 63.00 ± 38.12 | 22.00 ± 25.41 | 57.7% | 0.12 | 88.0 | -195.0 | 2 |" in table
+
+
+def test_table_flags_episodes_that_did_not_cross() -> None:
+    crossed, stuck = _ep(1, 20.0, 60.0, 0.0, -180.0), _ep(2, 4.0, 860.0, 1.0, -3500.0)
+    crossed["ended_by"], stuck["ended_by"] = "crossed", "horizon"
+    table = markdown_table({"ppo": summarise([crossed, stuck]), "ars": summarise([crossed])})
+    assert table.splitlines()[2].endswith("| 2 (not across: 1 horizon) |")
+    assert table.splitlines()[3].endswith("| 1 |")
