@@ -200,19 +200,21 @@ def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     return results
 
 
-def _group_key(values: dict[str, Any]) -> tuple:
-    return tuple((k, v) for k, v in values.items() if k != "seed")
+def _grid_point(values: dict[str, Any]) -> dict[str, Any]:
+    """A cell's values without its training seed: the row of the table it averages into."""
+    return {k: v for k, v in values.items() if k != "seed"}
 
 
 def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """One row per grid point without its training seed: per controller the mean over seeds of the
     per-cell means, and the spread over training seeds."""
-    groups: dict[tuple, list[dict[str, Any]]] = {}
-    for r in results:
-        groups.setdefault(_group_key(r["values"]), []).append(r)
+    groups: dict[str, tuple[dict[str, Any], list[dict[str, Any]]]] = {}
+    for r in results:  # keyed by JSON: grid values may be mappings (e.g. mdp.weights)
+        point = _grid_point(r["values"])
+        groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(r)
     rows = []
-    for key, members in groups.items():
-        row: dict[str, Any] = {k: v for k, v in key}
+    for point, members in groups.values():
+        row: dict[str, Any] = dict(point)
         row["training_seeds"] = len(members)
         for controller in sweep.controllers:
             for metric, short in (("energy_per_vehicle_wh", "energy_wh"), ("delay_per_vehicle_s", "delay_s"),

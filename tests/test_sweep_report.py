@@ -98,3 +98,23 @@ def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
         sweep.finished_cells(sw, out)
     (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": cell.config.sha256()}))
     assert sweep.finished_cells(sw, out) == 1
+
+
+def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
+    """mdp.weights is a mapping: cells of one weight setting average into one row (table3)."""
+    spec = tmp_path / "tiny.yaml"
+    spec.write_text(SWEEP.format(base=Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"))
+    sw = sweep.load_sweep(spec, grid=['mdp.weights=[{"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}]'])
+
+    def result(weights: dict, seed: int, ars_wh: float) -> dict:
+        metrics = {"stops_per_vehicle": 0.0, "return": -1.0}
+        return {"values": {"seed": seed, "mdp.weights": weights}, "controllers": {
+            "ars": {"energy_per_vehicle_wh": ars_wh, "delay_per_vehicle_s": 50.0, **metrics},
+            "idm": {"energy_per_vehicle_wh": 50.0, "delay_per_vehicle_s": 46.0, **metrics}}}
+
+    w16, w61 = {"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}
+    rows = sweep.table_rows(sw, [result(w16, 0, 48.0), result(w61, 0, 20.0), result(w16, 1, 46.0),
+                                 result(w61, 1, 24.0)])
+    assert [r["mdp.weights"] for r in rows] == [w16, w61]
+    assert [r["ars_energy_wh"] for r in rows] == [47.0, 22.0] and rows[1]["ars_energy_saved_pct"] == 56.0
+    assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 56.0% | -8.7% | 50.00 | 46.00 |" in sweep.markdown(sw, rows)
