@@ -79,12 +79,12 @@ def time_space(rows: list[dict[str, dict[str, Any]]], lane_length: float, path: 
     plt = _plt()
     cols = max(len(r) for r in rows)
     fig, axes = plt.subplots(len(rows), cols, figsize=(6 * cols, 4.5 * len(rows)), squeeze=False,
-                             sharex="row", sharey=True)
+                             sharex="row", sharey=True, layout="constrained")
     scatter = None
     for row_axes, episodes in zip(axes, rows, strict=True):
         for ax, (name, info) in zip(row_axes, episodes.items(), strict=False):
             scatter = _time_space_panel(ax, name, info, lane_length) or scatter
-        row_axes[0].set_ylabel("position on the approach (m); signal at the stop line")
+        row_axes[0].set_ylabel("position on the approach (m)")
     if scatter is not None:
         fig.colorbar(scatter, ax=axes.ravel().tolist(), label="speed (m/s)")
     fig.savefig(path, dpi=FIG_DPI)
