@@ -123,9 +123,10 @@ def save(path: Path, spec: MLPSpec) -> None:
 
 
 def load(path: Path) -> MLPSpec:
+    from ars_dist.run_files import read_npz
+
     try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files}
+        arrays = read_npz(path)
     except (OSError, ValueError) as err:
         raise MLPFileError(f"cannot read MLP policy file {path}: {err}") from None
     return MLPSpec.from_arrays(arrays, str(path))

@@ -65,10 +65,15 @@ def save_policy(path: Path, snap: PolicySnapshot) -> None:
     atomic_write_bytes(path, buffer.getvalue())
 
 
+def read_npz(path: Path) -> dict[str, np.ndarray]:
+    """Every array of an .npz file, never unpickling (raises OSError/ValueError on a bad file)."""
+    with np.load(path, allow_pickle=False) as data:
+        return {k: data[k] for k in data.files}
+
+
 def load_policy(path: Path) -> PolicySnapshot:
     try:
-        with np.load(path, allow_pickle=False) as data:
-            arrays = {k: data[k] for k in data.files}
+        arrays = read_npz(path)
     except (OSError, ValueError) as err:
         raise RunFileError(f"cannot read policy file {path}: {err}") from None
     try:
