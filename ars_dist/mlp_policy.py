@@ -21,6 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ars_dist.run_files import atomic_write_bytes, read_npz
+
 FORMAT = "ars-dist-mlp-v1"
 ACTIVATIONS = ("tanh", "relu")
 LABEL_PATTERN = re.compile(r"^[a-z][a-z0-9_-]{0,31}$")
@@ -114,8 +116,6 @@ class MLPPolicy:
 
 
 def save(path: Path, spec: MLPSpec) -> None:
-    from ars_dist.run_files import atomic_write_bytes
-
     spec._check(str(path))
     buffer = io.BytesIO()
     np.savez(buffer, **spec.to_arrays())
@@ -123,8 +123,6 @@ def save(path: Path, spec: MLPSpec) -> None:
 
 
 def load(path: Path) -> MLPSpec:
-    from ars_dist.run_files import read_npz
-
     try:
         arrays = read_npz(path)
     except (OSError, ValueError) as err:
