@@ -83,6 +83,8 @@ def load_policy(path: Path) -> PolicySnapshot:
             observation_names=[str(x) for x in arrays["observation_names"]],
         )
     except KeyError as err:
+        if "format" in arrays:  # an MLP policy file of another library (ars_dist.mlp_policy)
+            raise RunFileError(f"{path} is an MLP policy file: evaluate it with --policy LABEL={path}") from None
         raise RunFileError(f"{path} is not an ars-dist policy file (missing {err})") from None
 
 

@@ -93,6 +93,10 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
     assert out.returncode == 2 and "label 'idm' must be new" in out.stderr
     out = run_cli("eval", config, "--policy", f"ppo={tmp_path / 'missing.npz'}")
     assert out.returncode == 2 and "cannot read MLP policy file" in out.stderr and "missing.npz" in out.stderr
+    small = tmp_path / "small.npz"
+    mlp_policy.save(small, _spec())
+    out = run_cli("eval", str(small))
+    assert out.returncode == 2 and out.stderr.strip().endswith(f"evaluate it with --policy LABEL={small}")
     out = run_cli("eval", config, "--controllers", "idm,dqn")
     assert out.returncode == 2 and "unknown controller 'dqn'" in out.stderr
     # A policy for 1+1 (16 state values) against the quickstart's 1+3 (20): refused before any episode.
