@@ -25,7 +25,7 @@ import yaml
 from ars_dist import evaluation
 from ars_dist.config import Config, ConfigError, load
 from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir, atomic_write_bytes
+from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes
 from ars_dist.trainer import train
 
 log = logging.getLogger(__name__)
@@ -168,6 +168,10 @@ def finished_cells(sweep: Sweep, out: Path) -> int:
         if path.exists():
             try:
                 sha = json.loads(path.read_text()).get("config_sha256")
+                # The run's config.yaml read by this version: a field added since (with its default)
+                # does not make an old cell look different.
+                saved = path.parent / "run" / CONFIG_FILE
+                sha = load(saved).sha256() if saved.exists() else sha
             except (OSError, ValueError):
                 raise ConfigError(f"{path} is unreadable; remove it to train that cell again") from None
             if sha != cell.config.sha256():

@@ -10,6 +10,7 @@ import pytest
 
 from ars_dist import report, sweep
 from ars_dist.pool import WorkerPool
+from ars_dist.run_files import RunDir
 from tests.helpers import run_cli
 
 SWEEP = """
@@ -98,6 +99,10 @@ def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
         sweep.finished_cells(sw, out)
     (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": cell.config.sha256()}))
     assert sweep.finished_cells(sw, out) == 1
+    # With the cell's run/config.yaml present, that file (read by this version) decides.
+    RunDir.create(out / "cells" / cell.cell_id / "run", other)
+    with pytest.raises(sweep.ConfigError, match=r"made with another config"):
+        sweep.finished_cells(sw, out)
 
 
 def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
