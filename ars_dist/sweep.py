@@ -172,6 +172,8 @@ def finished_cells(sweep: Sweep, out: Path) -> int:
                 # does not make an old cell look different.
                 saved = path.parent / "run" / CONFIG_FILE
                 sha = load(saved).sha256() if saved.exists() else sha
+            except ConfigError as err:  # its config.yaml no longer loads: say why, not just "unreadable"
+                raise ConfigError(f"finished cell {cell.cell_id}: {err}; remove the cell to train it again") from None
             except (OSError, ValueError):
                 raise ConfigError(f"{path} is unreadable; remove it to train that cell again") from None
             if sha != cell.config.sha256():

@@ -103,6 +103,9 @@ def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
     RunDir.create(out / "cells" / cell.cell_id / "run", other)
     with pytest.raises(sweep.ConfigError, match=r"made with another config"):
         sweep.finished_cells(sw, out)
+    (out / "cells" / cell.cell_id / "run" / "config.yaml").write_text("ars: {iterations: -1}\n")
+    with pytest.raises(sweep.ConfigError, match=r"^finished cell seed=3__hdvs=1: .*ars\.iterations"):
+        sweep.finished_cells(sw, out)
 
 
 def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
