@@ -13,9 +13,9 @@ import numpy as np
 
 _DIRECTION_STREAM = 0x5EED_D1
 _ENV_STREAM = 0x5EED_E2
-# Training env seeds live in [TRAIN_SEED_BASE, 2^31) so they never collide with evaluation seeds
-# (eval.seeds_from + i, well below this).
+# The default training range (config `seeds.train`): disjoint from the validation and test ranges.
 TRAIN_SEED_BASE = 1_000_000
+TRAIN_SEED_LAST = 2**31 - 1
 
 
 def direction(seed: int, iteration: int, k: int, dim: int) -> np.ndarray:
@@ -28,10 +28,10 @@ def directions(seed: int, iteration: int, count: int, dim: int) -> np.ndarray:
     return np.stack([direction(seed, iteration, k, dim) for k in range(count)])
 
 
-def env_seed(seed: int, iteration: int, k: int) -> int:
-    """s_k: the env seed both rollouts of pair k share (common random numbers)."""
+def env_seed(seed: int, iteration: int, k: int, first: int = TRAIN_SEED_BASE, last: int = TRAIN_SEED_LAST) -> int:
+    """s_k: the env seed both rollouts of pair k share (common random numbers), in [first, last]."""
     state = np.random.SeedSequence([_ENV_STREAM, seed, iteration, k]).generate_state(1, dtype=np.uint32)[0]
-    return TRAIN_SEED_BASE + int(state) % (2**31 - TRAIN_SEED_BASE)
+    return first + int(state) % (last - first + 1)
 
 
 def top_directions(r_plus: np.ndarray, r_minus: np.ndarray, b: int) -> np.ndarray:

@@ -43,7 +43,12 @@ def _parser() -> argparse.ArgumentParser:
     e = sub.add_parser("eval", help="evaluate controllers on held-out seeds")
     e.add_argument("target", type=Path, metavar="RUN_DIR|POLICY|CHECKPOINT|CONFIG")
     e.add_argument("--episodes", type=int)
-    e.add_argument("--seeds", help="FIRST:LAST, inclusive; overrides --episodes")
+    e.add_argument("--seeds", help="FIRST:LAST, inclusive; overrides --episodes and --split")
+    e.add_argument("--split", choices=("test", "validation"), default="test",
+                   help="seed range to evaluate on (config seeds.*): test (default, what results report) or "
+                        "validation (for tuning)")
+    e.add_argument("--allow-train-seeds", action="store_true",
+                   help="accept --seeds inside the training range (results are then not held out)")
     e.add_argument("--controllers",
                    help="comma-separated: ars,idm,glosa (default: ars,idm for a run, idm for a config)")
     e.add_argument("--policy", dest="policies", action="append", default=[], metavar="LABEL=FILE",
@@ -193,7 +198,25 @@ def _parse_seeds(text: str) -> list[int]:
         raise BadInput(f"--seeds expects FIRST:LAST (integers), got '{text}'") from None
     if not sep or b < a or a < 0:
         raise BadInput(f"--seeds expects FIRST:LAST with 0 ≤ FIRST ≤ LAST, got '{text}'")
+    if b - a >= 100_000:
+        raise BadInput(f"--seeds {text}: at most 100000 episodes per evaluation")
     return list(range(a, b + 1))
+
+
+def _eval_seeds(args: argparse.Namespace, config: config_mod.Config) -> list[int]:
+    """`--seeds`, else the first `--episodes` seeds of the `--split` range; training seeds refused."""
+    if not args.seeds:
+        try:
+            return evaluation.split_seeds(config, args.split, args.episodes or config.eval.episodes)
+        except ValueError as err:
+            raise BadInput(f"--episodes: {err}") from None
+    seeds = _parse_seeds(args.seeds)
+    lo, hi = config.seeds.train
+    if seeds[0] <= hi and lo <= seeds[-1] and not args.allow_train_seeds:
+        v, t = config.seeds.validation, config.seeds.test
+        raise BadInput(f"--seeds {args.seeds} overlaps the training range {lo}–{hi} (validation {v[0]}–{v[1]}, "
+                       f"test {t[0]}–{t[1]}); pass --allow-train-seeds to evaluate on training seeds anyway")
+    return seeds
 
 
 def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any]:
@@ -241,7 +264,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         controllers = [c for c in controllers if c != "idm"] + list(external) + ["idm"]
     else:
         controllers += [label for label in external if label not in controllers]
-    seeds = _parse_seeds(args.seeds) if args.seeds else evaluation.eval_seeds(config, args.episodes)
+    seeds = _eval_seeds(args, config)
     if args.json_out is not None and not args.json_out.parent.exists():
         raise BadInput(f"--json: directory {args.json_out.parent} does not exist")
     _check_env_factory(config)

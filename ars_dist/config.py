@@ -37,8 +37,16 @@ class Turning(_Section):
 class Platoon(_Section):
     hdvs: int = Field(3, ge=1, le=7)
     headway: float = Field(2.0, gt=0)
-    # "max": inserted at the highest safe speed ≤ V_max, as a platoon arriving from upstream would.
-    depart_speed: Literal["max", "0"] = "max"
+    # Insertion speed (the paper leaves it open): "max" = the highest safe speed ≤ V_max, as a platoon
+    # arriving from upstream; a number (m/s), e.g. 0 = a platoon starting from standstill, whose
+    # kinetic energy is then paid for inside the energy window.
+    depart_speed: Literal["max"] | float = "max"
+
+    @model_validator(mode="after")
+    def _check(self) -> Platoon:
+        if self.depart_speed != "max" and not 0 <= self.depart_speed < 1e3:
+            raise ValueError("depart_speed must be 'max' or a speed ≥ 0 (m/s)")
+        return self
 
 
 class Signal(_Section):
@@ -101,7 +109,10 @@ class Chi(_Section):
 
 
 class Mdp(_Section):
-    reward: Literal["episodic", "distributed"] = "episodic"
+    # episodic: eq. 14 at t_final. distributed: per step −ω1·e_i(t) − ω2·(Δt_i − Δx_i/V_max), whose
+    # undiscounted sum is the episodic return. distributed_distance: the literal per-step
+    # −ω1·e_i(t) + ω2·Δx_i/V_max, whose sum telescopes to a constant distance term (energy-only).
+    reward: Literal["episodic", "distributed", "distributed_distance"] = "episodic"
     weights: Weights = Weights()
     decision_interval: float = Field(1.0, gt=0)
     horizon: float = Field(600.0, gt=0)
@@ -111,6 +122,13 @@ class Mdp(_Section):
     # Extra delay (s) charged to each platoon vehicle that has not crossed when the episode is cut
     # (horizon cap, collision, teleport).
     incomplete_delay_penalty: float = Field(300.0, ge=0)
+    # Energy window (the paper counts e_i "when vehicle i enters the intersection"): energy is
+    # integrated from the scheduled departure until the car is this far past the stop line (m).
+    # 0 = at the stop line. With > 0 the episode also waits for every car to leave its window.
+    energy_after_line: float = Field(0.0, ge=0, le=400)
+    # none: the paper's policy, ã = θ·(x − μ)/σ. glosa: a residual policy, ã = a_GLOSA + θ·(x − μ)/σ,
+    # so θ = 0 drives exactly like the GLOSA baseline and ARS searches around it.
+    base_controller: Literal["none", "glosa"] = "none"
 
 
 class Ars(_Section):
@@ -155,9 +173,43 @@ class Baselines(_Section):
     glosa_min_speed: float = Field(4.0, gt=0)  # GLOSA never advises slower than this (m/s)
 
 
+class Seeds(_Section):
+    """Three disjoint, inclusive env-seed ranges: training (drawn by the trainer), validation (every
+    tuning choice, the evaluations during training), test (what results report; never for choosing)."""
+
+    train: tuple[int, int] = (1_000_000, 2**31 - 1)
+    validation: tuple[int, int] = (100_000, 199_999)
+    test: tuple[int, int] = (200_000, 299_999)
+
+    @model_validator(mode="after")
+    def _check(self) -> Seeds:
+        ranges = {"train": self.train, "validation": self.validation, "test": self.test}
+        for name, (lo, hi) in ranges.items():
+            if not 0 <= lo <= hi < 2**31:
+                raise ValueError(f"{name} must be [first, last] with 0 ≤ first ≤ last < 2^31")
+        names = list(ranges)
+        for i, a in enumerate(names):
+            for b in names[i + 1:]:
+                if ranges[a][0] <= ranges[b][1] and ranges[b][0] <= ranges[a][1]:
+                    raise ValueError(f"the {a} and {b} seed ranges overlap")
+        return self
+
+    def split(self, name: str) -> tuple[int, int]:
+        return {"train": self.train, "validation": self.validation, "test": self.test}[name]
+
+    def which(self, seed: int) -> str | None:
+        """The range a seed belongs to, or None."""
+        for name in ("train", "validation", "test"):
+            lo, hi = self.split(name)
+            if lo <= seed <= hi:
+                return name
+        return None
+
+
 class Eval(_Section):
     every: int = Field(10, ge=0)
     episodes: int = Field(8, ge=1)
+    # First seed of the evaluations during training: a validation seed (they pick the best θ).
     seeds_from: int = Field(100000, ge=0)
 
 
@@ -179,9 +231,19 @@ class Config(_Section):
     ars: Ars = Ars()
     workers: Workers = Workers()
     baselines: Baselines = Baselines()
+    seeds: Seeds = Seeds()
     eval: Eval = Eval()
     logging: Logging = Logging()
     checkpoint: Checkpoint = Checkpoint()
+
+    @model_validator(mode="after")
+    def _check(self) -> Config:
+        lo, hi = self.seeds.validation
+        first, last = self.eval.seeds_from, self.eval.seeds_from + self.eval.episodes - 1
+        if not (lo <= first and last <= hi):
+            raise ValueError(f"eval.seeds_from: the training-time evaluation seeds {first}–{last} must lie in "
+                             f"the validation range seeds.validation {lo}–{hi}")
+        return self
 
     def to_dict(self) -> dict[str, Any]:
         return self.model_dump(mode="json")

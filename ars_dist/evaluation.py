@@ -15,11 +15,23 @@ VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "cross_s")
 
 
 def eval_seeds(config: Config, episodes: int | None = None) -> list[int]:
+    """The seeds of the evaluations during training: validation seeds from `eval.seeds_from`."""
     first = config.eval.seeds_from
     return list(range(first, first + (episodes or config.eval.episodes)))
 
 
+def split_seeds(config: Config, split: str, episodes: int) -> list[int]:
+    """The first `episodes` seeds of the validation or test range (what results are reported on)."""
+    first, last = config.seeds.split(split)
+    if episodes > last - first + 1:
+        raise ValueError(f"{episodes} episodes do not fit the {split} seed range {first}–{last}")
+    return list(range(first, first + episodes))
+
+
 METRICS = ("energy_per_vehicle_wh", "delay_per_vehicle_s", "energy_total_wh", "stops_per_vehicle", "return")
+# The energy of a platoon that never got across is that of a platoon still short of the line, not a saving:
+# these means are over the episodes that ended with the platoon across only.
+CROSSED_ONLY = ("energy_per_vehicle_wh", "energy_total_wh")
 # Two-sided 95 % Student-t quantiles for 1…30 degrees of freedom; 1.96 beyond.
 _T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
@@ -56,9 +68,22 @@ def spread(values: list[float | None]) -> dict[str, float | None]:
     return {"mean": float(x.mean()), "std": std, "ci95": t * std / np.sqrt(len(x))}
 
 
+def crossed(episode: dict[str, Any]) -> bool:
+    return episode.get("ended_by") in (None, "crossed")  # None: an eval.json from before ended_by
+
+
 def summarise(episodes: list[dict[str, Any]]) -> dict[str, Any]:
-    out: dict[str, Any] = {key: _mean([e[key] for e in episodes]) for key in METRICS}
-    out["stats"] = {key: spread([e[key] for e in episodes]) for key in METRICS}
+    """Means and spreads per metric; energy over the episodes with the platoon across (CROSSED_ONLY),
+    the rest over all; `cut_episodes` counts the others (horizon, collision, teleport)."""
+    across = [e for e in episodes if crossed(e)]
+    out: dict[str, Any] = {}
+    stats: dict[str, Any] = {}
+    for key in METRICS:
+        members = across if key in CROSSED_ONLY else episodes
+        out[key] = _mean([e[key] for e in members])
+        stats[key] = spread([e[key] for e in members])
+    out["stats"] = stats
+    out["cut_episodes"] = len(episodes) - len(across)
     out["episodes"] = episodes
     return out
 
@@ -126,12 +151,10 @@ def _pm(res: dict[str, Any], key: str, digits: int = 2) -> str:
     return f"{st['mean']:.{digits}f}" + ("" if st["ci95"] is None else f" ± {st['ci95']:.{digits}f}")
 
 
-def _episodes(episodes: list[dict[str, Any]]) -> str:
-    """The episode count, and how many did not end with the platoon across (their energy and delay are
-    those of a platoon still short of the line, so not comparable)."""
-    reasons = Counter(e.get("ended_by") for e in episodes if e.get("ended_by") not in (None, "crossed"))
-    text = ", ".join(f"{n} {reason}" for reason, n in sorted(reasons.items()))
-    return f"{len(episodes)}" + (f" (not across: {text})" if text else "")
+def _cut(episodes: list[dict[str, Any]]) -> str:
+    """How many episodes did not end with the platoon across, by reason (excluded from the energy means)."""
+    reasons = Counter(e.get("ended_by") for e in episodes if not crossed(e))
+    return ", ".join(f"{n} {reason}" for reason, n in sorted(reasons.items())) or "0"
 
 
 def markdown_table(results: dict[str, dict[str, Any]]) -> str:
@@ -139,17 +162,22 @@ def markdown_table(results: dict[str, dict[str, Any]]) -> str:
     energy saving vs IDM (the paper's "Imp.")."""
     lines = [
         "| controller | delay per vehicle (s) | energy per vehicle (Wh) | energy saved vs IDM | stops per vehicle "
-        "| platoon energy (Wh) | return | episodes |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|",
+        "| platoon energy (Wh) | return | episodes | cut (not across) |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, res in results.items():
         imp = res.get("improvement_vs_idm_pct", {}).get("energy_per_vehicle_wh")
         base = results.get("idm", {}).get("energy_per_vehicle_wh")
         if imp is None and base and res.get("energy_per_vehicle_wh") is not None:
             imp = 100 * (base - res["energy_per_vehicle_wh"]) / base
+        mark = " †" if any(not crossed(e) for e in res["episodes"]) else ""
         lines.append(
-            f"| {name} | {_pm(res, 'delay_per_vehicle_s')} | {_pm(res, 'energy_per_vehicle_wh')} | "
+            f"| {name}{mark} | {_pm(res, 'delay_per_vehicle_s')} | {_pm(res, 'energy_per_vehicle_wh')} | "
             f"{'–' if imp is None else f'{imp:.1f}%'} | {_fmt(res.get('stops_per_vehicle'))} | "
-            f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {_episodes(res['episodes'])} |"
+            f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {len(res['episodes'])} | "
+            f"{_cut(res['episodes'])} |"
         )
+    if any("†" in line for line in lines[2:]):
+        lines.append("")
+        lines.append("† some episodes did not end with the platoon across: energy is over the others only.")
     return "\n".join(lines)

@@ -175,9 +175,9 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
     if eval_json.exists():
         results = json.loads(eval_json.read_text())["controllers"]
     else:
-        seeds = evaluation.eval_seeds(snap.config, episodes)
+        seeds = evaluation.split_seeds(snap.config, "test", episodes)
         results = evaluation.evaluate(pool, ["ars", "idm", "glosa"], seeds, snap.params(), snap.config)
-    seed = results["ars"]["episodes"][0]["seed"] if "ars" in results else snap.config.eval.seeds_from
+    seed = results["ars"]["episodes"][0]["seed"] if "ars" in results else snap.config.seeds.test[0]
     trajectories = _trajectories(pool, snap, seed)
     controller_bars(results, out / "controllers.png")
     named = {name.upper(): info for name, info in trajectories.items()}
@@ -215,7 +215,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
     rows, seed = [], None
     for name in picked:
         snap = load_snapshot(sweep_dir / "cells" / groups[name][0]["cell"] / "run")
-        seed = snap.config.eval.seeds_from
+        seed = snap.config.seeds.test[0]
         episodes = _trajectories(pool, snap, seed)
         rows.append({f"ARS {name}".strip(): episodes["ars"], "IDM": episodes["idm"]})
     time_space(rows, snap.config.scenario.lane_length, out / "timespace.png")

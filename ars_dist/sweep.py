@@ -29,7 +29,8 @@ from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes
 from ars_dist.trainer import train
 
 log = logging.getLogger(__name__)
-SWEEP_KEYS = {"name", "base", "set", "grid", "controllers", "parallel"}
+SWEEP_KEYS = {"name", "base", "set", "grid", "controllers", "parallel", "split"}
+SPLITS = ("test", "validation")
 
 
 @dataclass(frozen=True)
@@ -46,6 +47,7 @@ class Sweep:
     cells: list[Cell]
     controllers: list[str]
     parallel: int
+    split: str = "test"  # the seed range the cells are evaluated on: test (results) or validation (tuning)
 
 
 def _cell_id(values: dict[str, Any]) -> str:
@@ -106,7 +108,10 @@ def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] |
     parallel = int(data.get("parallel", 2))
     if parallel < 1:
         raise ConfigError(f"{path}: sweep key 'parallel' must be ≥ 1")
-    return Sweep(data.get("name", path.stem), base, cells, controllers, parallel)
+    split = data.get("split", "test")
+    if split not in SPLITS:
+        raise ConfigError(f"{path}: sweep key 'split' must be one of {', '.join(SPLITS)}, got {split!r}")
+    return Sweep(data.get("name", path.stem), base, cells, controllers, parallel, split)
 
 
 def _baseline_key(config: Config) -> str:
@@ -120,7 +125,7 @@ class SweepStopped(Exception):
 
 
 def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any], lock: threading.Lock,
-             controllers: list[str], stop: threading.Event | None = None) -> dict[str, Any]:
+             controllers: list[str], stop: threading.Event | None = None, split: str = "test") -> dict[str, Any]:
     cell_dir = out / "cells" / cell.cell_id
     result_path = cell_dir / "result.json"
     if result_path.exists():
@@ -138,7 +143,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
 
     check({})
     state = train(cell.config, pool, RunDir.create(run_path, cell.config), check)
-    seeds = evaluation.eval_seeds(cell.config)
+    seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     mean, std = state.stats.mean_std()
     results = {}
     if "ars" in controllers:
@@ -155,7 +160,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
         results.update(cached)
     evaluation.improvement(results)
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "seeds": seeds, "controllers": results}
+              "split": split, "seeds": seeds, "controllers": results}
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
 
@@ -191,7 +196,7 @@ def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     lock = threading.Lock()
     stop = threading.Event()
     executor = ThreadPoolExecutor(max_workers=sweep.parallel)
-    futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop)
+    futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop, sweep.split)
                for cell in sweep.cells]
     try:
         results = [f.result() for f in futures]
@@ -230,6 +235,10 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
                 row[f"{controller}_{short}"] = float(np.mean(vals)) if vals else None
                 if controller == "ars" and len(vals) > 1:
                     row[f"ars_{short}_std_over_seeds"] = float(np.std(vals, ddof=1))
+            # episodes without the platoon across: out of the energy means (evaluation.summarise), counted here
+            row[f"{controller}_cut_episodes"] = sum(
+                evaluation.summarise(m["controllers"][controller]["episodes"])["cut_episodes"]
+                for m in members if controller in m["controllers"])
         for controller in sweep.controllers:  # after every controller's means: IDM is the reference
             if controller != "idm" and "idm" in sweep.controllers:
                 base = row.get("idm_energy_wh")
@@ -261,7 +270,7 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
     axes = [k for k in (rows[0] if rows else {}) if "." in k and not k.startswith(tuple(sweep.controllers))]
     head = axes + ["seeds"]
     for c in sweep.controllers:
-        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)"]
+        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]
         if c != "idm" and "idm" in sweep.controllers:
             head += [f"{c} energy saved", f"{c} delay saved"]
     lines = [f"# Sweep {sweep.name}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -276,8 +285,11 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
     for row in rows:
         cells = [fmt(row[a]) for a in axes] + [str(row["training_seeds"])]
         for c in sweep.controllers:
-            cells += [fmt(row.get(f"{c}_energy_wh")), fmt(row.get(f"{c}_delay_s"))]
+            cut = row.get(f"{c}_cut_episodes") or 0
+            cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s")), str(cut)]
             if c != "idm" and "idm" in sweep.controllers:
                 cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", f"Evaluated on the {sweep.split} seeds. † some episodes did not end with the platoon across "
+              "(the cut column): energy is over the others only."]
     return "\n".join(lines) + "\n"

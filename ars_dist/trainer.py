@@ -61,8 +61,8 @@ def run_iteration(
     record = rollout_log.wants_steps(config, j + 1, "train")
     config_dict = config.to_dict()  # tasks carry their config: a sweep's trainings share the actors
     tasks = [
-        {"k": k, "iteration": j, "env_seed": ars.env_seed(config.seed, j, k), "delta": deltas[k], "record": record,
-         "config": config_dict}
+        {"k": k, "iteration": j, "env_seed": ars.env_seed(config.seed, j, k, *config.seeds.train), "delta": deltas[k],
+         "record": record, "config": config_dict}
         for k in range(cfg.directions)
     ]
     results, map_stats = pool.map("run_pair", params_ref, tasks, describe=_describe_pair)

@@ -27,7 +27,8 @@ def _write(tmp_path: Path, text: str) -> Path:
          "scenario.turning.straight: Input should be less than or equal to 1"),
         ("scenario: {turning: {straight: 0.5}}\n", "scenario.turning: straight + left + right must equal 1"),
         ("scenario: {platoon: {hdvs: 8}}\n", "scenario.platoon.hdvs: Input should be less than or equal to 7"),
-        ("mdp: {reward: dense}\n", "mdp.reward: Input should be 'episodic' or 'distributed'"),
+        ("mdp: {reward: dense}\n",
+         "mdp.reward: Input should be 'episodic', 'distributed' or 'distributed_distance'"),
     ],
 )
 def test_bad_values_name_the_key(tmp_path: Path, text: str, message: str) -> None:

@@ -38,12 +38,18 @@ def test_summary_and_improvement_by_hand() -> None:
     assert ars["improvement_vs_idm_pct"]["delay_per_vehicle_s"] == pytest.approx(100 * (54 - 63) / 54)
     assert results["idm"]["improvement_vs_idm_pct"]["energy_per_vehicle_wh"] == 0.0
     table = markdown_table(results)
-    assert "| ars | 63.00 ± 38.12 | 22.00 ± 25.41 | 57.7% | 0.12 | 88.0 | -195.0 | 2 |" in table
+    assert "| ars | 63.00 ± 38.12 | 22.00 ± 25.41 | 57.7% | 0.12 | 88.0 | -195.0 | 2 | 0 |" in table
 
 
-def test_table_flags_episodes_that_did_not_cross() -> None:
+def test_cut_episodes_are_out_of_the_energy_means_and_counted() -> None:
     crossed, stuck = _ep(1, 20.0, 60.0, 0.0, -180.0), _ep(2, 4.0, 860.0, 1.0, -3500.0)
     crossed["ended_by"], stuck["ended_by"] = "crossed", "horizon"
-    table = markdown_table({"ppo": summarise([crossed, stuck]), "ars": summarise([crossed])})
-    assert table.splitlines()[2].endswith("| 2 (not across: 1 horizon) |")
-    assert table.splitlines()[3].endswith("| 1 |")
+    ppo = summarise([crossed, stuck])
+    # the stuck platoon's 4 Wh is not a saving: energy is the crossed episode's alone; delay keeps both
+    assert ppo["energy_per_vehicle_wh"] == 20.0 and ppo["energy_total_wh"] == 80.0
+    assert ppo["delay_per_vehicle_s"] == 460.0 and ppo["cut_episodes"] == 1
+    table = markdown_table({"ppo": ppo, "ars": summarise([crossed])})
+    assert table.splitlines()[2].startswith("| ppo † | 460.00 ± 5082.40 | 20.00 |")
+    assert table.splitlines()[2].endswith("| 2 | 1 horizon |")
+    assert table.splitlines()[3].startswith("| ars |") and table.splitlines()[3].endswith("| 1 | 0 |")
+    assert table.splitlines()[-1].startswith("† some episodes did not end with the platoon across")

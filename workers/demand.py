@@ -50,3 +50,22 @@ def background(rng: np.random.Generator, scenario: Scenario, until: float, prefi
             order += 1
     out.sort(key=lambda x: (x[0], x[1]))
     return [a for _t, _o, a in out]
+
+
+def hold_back(arrivals: list[Arrival], approach: str, start: float, end: float, spacing: float) -> list[Arrival]:
+    """Keep the platoon whole: arrivals on `approach` due in [start, end] (while the platoon enters)
+    queue behind it and enter from `end`, one `spacing` apart in their original order, as cars
+    reaching the entrance behind a platoon would. Nothing is dropped or added, and every other
+    arrival keeps its time, so the Poisson counts per approach are unchanged; a held car is late by
+    at most the platoon's insertion window."""
+    prefix = f"r_{approach}_"
+    out: list[Arrival] = []
+    held = 0
+    for a in arrivals:
+        if a.route.startswith(prefix) and start <= a.depart <= end:
+            out.append(Arrival(end + held * spacing, a.vid, a.route))
+            held += 1
+        else:
+            out.append(a)
+    # departure order (ties keep the original order): SUMO inserts an edge's vehicles in this order
+    return sorted(out, key=lambda a: a.depart)

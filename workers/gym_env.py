@@ -30,8 +30,10 @@ class PlatoonGymEnv(gym.Env):
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)
-        # An explicit seed is the episode seed (as in `ars-dist eval --seeds`); otherwise one is drawn.
-        episode_seed = int(seed) if seed is not None else int(self.np_random.integers(0, 2**31 - 1))
+        # An explicit seed is the episode seed (as in `ars-dist eval --seeds`); otherwise one is drawn
+        # from the training range (config seeds.train), so validation and test seeds stay held out.
+        lo, hi = self.config.seeds.train
+        episode_seed = int(seed) if seed is not None else int(self.np_random.integers(lo, hi + 1))
         obs = self.platoon.reset(episode_seed, ego_mode=self.ego_mode)
         return obs.astype(np.float64), {"env_seed": episode_seed}
 

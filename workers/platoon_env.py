@@ -26,8 +26,8 @@ from workers.sumo_home import binary, ensure_sumo_home
 
 EGO_ID = "cav"
 STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped
-# Warm slot w of `workers.prewarmed_states` takes its pre-load from this seed + w (never a training or
-# evaluation seed: those are ≥ 10⁶ and 100000 + i).
+# Warm slot w of `workers.prewarmed_states` takes its pre-load from this seed + w; only training
+# episodes use warm slots, so no evaluation episode ever starts from a training pre-load.
 PREWARM_SEED_BASE = 50_000
 MOVING_SPEED = 1.0  # m/s: "having moved" — so creeping up to a red light is one stop, not several
 EGO_MODES = ("policy", "idm", "glosa")
@@ -62,6 +62,11 @@ def observation_names(hdvs: int) -> list[str]:
     return names
 
 
+def depart_speed_arg(depart_speed: str | float) -> str:
+    """`scenario.platoon.depart_speed` as SUMO's departSpeed attribute."""
+    return depart_speed if isinstance(depart_speed, str) else repr(float(depart_speed))
+
+
 def hdv_id(i: int) -> str:
     return f"hdv{i}"
 
@@ -71,22 +76,30 @@ class _Vehicle:
     """Episode accounting of one platoon vehicle."""
 
     vid: str
-    scheduled_depart: float
-    depart: float | None = None
+    scheduled_depart: float  # t_0 of eq. 15: the platoon's start + i·headway, so insertion waits are delay
+    depart: float | None = None  # when SUMO actually inserted it
     cross: float | None = None
     energy_wh: float = 0.0
     battery_wh: float | None = None
     cross_signal: str = ""
     stops: int = 0
     moving: bool = False
-    # per decision step, for the distributed reward
+    window_closed: bool = False  # past the energy window (mdp.energy_after_line beyond the stop line)
+    odometer_at_cross: float = 0.0
+    # per decision step, for the distributed rewards
     step_energy_wh: float = 0.0
     last_pos: float = 0.0
     step_distance: float = 0.0
+    step_time: float = 0.0  # time since its scheduled departure spent before the stop line
 
     @property
     def active(self) -> bool:
         return self.depart is not None and self.cross is None
+
+    @property
+    def metered(self) -> bool:
+        """Inside its energy window: departed, not yet past the window's end."""
+        return self.depart is not None and not self.window_closed
 
 
 @dataclass
@@ -230,7 +243,8 @@ class PlatoonEnv:
             raise ValueError(f"ego_mode must be one of {EGO_MODES}, got {ego_mode!r}")
         sim = self._sim
         sc = self.config.scenario
-        warm = self.config.workers.prewarmed_states
+        # warm pre-load slots are for training episodes only: evaluation never reuses a training pre-load
+        warm = self.config.workers.prewarmed_states if self.config.seeds.which(seed) == "train" else 0
         preload_seed = seed if not warm else PREWARM_SEED_BASE + seed % warm
         preload_rng, preload_demand_rng = demand.episode_rngs(preload_seed)
         preload = demand.preload_time(preload_rng, sc)
@@ -241,11 +255,14 @@ class PlatoonEnv:
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
         self._preload(seed, preload_seed, preload, [a for a in arrivals if a.depart <= preload])
         t0 = sim.simulation.getTime()
+        # ego-approach arrivals due while the platoon enters queue behind it (platoon integrity)
+        arrivals = demand.hold_back(arrivals, scenario_mod.EGO_APPROACH, t0, t0 + (self.n + 1) * sc.platoon.headway,
+                                    self.dt)
         for a in arrivals:
             if a.depart > preload:
                 self._add_background(a)
         route = f"r_{scenario_mod.EGO_APPROACH}_{scenario_mod.EGO_EXIT}"
-        depart_speed = sc.platoon.depart_speed
+        depart_speed = depart_speed_arg(sc.platoon.depart_speed)
         ids = [EGO_ID] + [hdv_id(i) for i in range(1, self.n + 1)]
         vehicles = []
         for i, vid in enumerate(ids):
@@ -275,18 +292,25 @@ class PlatoonEnv:
         mdp = self.config.mdp
         if ep.ego_mode == "glosa":
             action = self._glosa_action()
+        elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
+            action = self._glosa_action() + action  # residual policy: θ = 0 is GLOSA
         a_tilde = float(np.clip(action, mdp.a_min, mdp.a_max)) if not math.isnan(action) else mdp.a_min
         for veh in ep.vehicles:
             veh.step_energy_wh = 0.0
             veh.step_distance = 0.0
+            veh.step_time = 0.0
         for _ in range(self.substeps):
             self._sim_step(a_tilde)
             if ep.ended_by:
                 break
         ep.decisions += 1
         done = bool(ep.ended_by)
+        w = mdp.weights
         if mdp.reward == "distributed":
-            w = mdp.weights
+            # Σ over the episode: −ω1·e_i − ω2·(t_f − t_0 − L/V_max), the episodic return, paid as it accrues
+            reward = sum(-w.energy * v.step_energy_wh - w.delay * (v.step_time - v.step_distance / self.vmax)
+                         for v in ep.vehicles)
+        elif mdp.reward == "distributed_distance":
             reward = sum(-w.energy * v.step_energy_wh + w.delay * v.step_distance / self.vmax for v in ep.vehicles)
         else:
             reward = 0.0
@@ -296,10 +320,11 @@ class PlatoonEnv:
             if mdp.reward == "episodic":
                 reward = terminal
             else:
-                # the distributed reward still pays the cut-off penalty, so both rewards see it
-                reward -= mdp.weights.delay * mdp.incomplete_delay_penalty * sum(
-                    1 for v in ep.vehicles if v.cross is None
-                )
+                # both distributed rewards still pay the cut-off penalty, so every reward sees it
+                uncrossed = [v for v in ep.vehicles if v.cross is None]
+                reward -= w.delay * mdp.incomplete_delay_penalty * len(uncrossed)
+                if mdp.reward == "distributed":  # and the distance still to go, as the delay of eq. 15 does
+                    reward -= w.delay * sum(self.lane_length - v.last_pos for v in uncrossed) / self.vmax
         ep.reward_sum += reward
         obs = self._observe()
         if ep.decision_records is not None:
@@ -399,13 +424,15 @@ class PlatoonEnv:
             for veh in ep.vehicles:
                 if veh.vid == vid:
                     veh.depart = sim.vehicle.getDeparture(vid)
+                    # distance counts from the lane start (its front is inserted `length` in): Σ Δx = L
                     veh.last_pos = sim.vehicle.getLanePosition(vid)
+                    veh.step_distance += veh.last_pos
         if record is not None and not self._ego_arrived:
             record.update(t=now, v_applied=sim.vehicle.getSpeed(EGO_ID), a_applied=sim.vehicle.getAcceleration(EGO_ID))
             ep.records.append(record)
         self._check_faults()
         if not ep.ended_by:
-            if all(v.cross is not None for v in ep.vehicles):
+            if all(v.cross is not None and v.window_closed for v in ep.vehicles):
                 ep.ended_by = "crossed"
             elif now >= ep.cap_time - 1e-9:
                 ep.ended_by = "horizon"
@@ -416,7 +443,21 @@ class PlatoonEnv:
         ep = self._ep
         approach = self.files.approach_edge
         decel_limit = self.config.scenario.idm.decel
+        window = self.config.mdp.energy_after_line
+        arrived = set(sim.simulation.getArrivedIDList()) if window > 0 else set()
         for veh in ep.vehicles:
+            if veh.cross is None and now > veh.scheduled_depart:
+                veh.step_time += min(self.dt, now - veh.scheduled_depart)
+            if veh.cross is not None and veh.metered:  # past the line, still inside the energy window
+                if veh.vid in arrived:
+                    veh.window_closed = True
+                    continue
+                energy = sim.vehicle.getElectricityConsumption(veh.vid) * self.dt
+                veh.energy_wh += energy
+                veh.step_energy_wh += energy
+                if sim.vehicle.getDistance(veh.vid) - veh.odometer_at_cross >= window:
+                    self._close_window(veh)
+                continue
             if not veh.active:
                 continue
             energy = sim.vehicle.getElectricityConsumption(veh.vid) * self.dt
@@ -439,11 +480,19 @@ class PlatoonEnv:
                 veh.last_pos = self.lane_length
                 veh.cross = now
                 veh.cross_signal = link_state
-                consumed = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyConsumed"))
-                regenerated = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyRegenerated"))
-                veh.battery_wh = consumed - regenerated
+                veh.odometer_at_cross = sim.vehicle.getDistance(veh.vid)
+                if window <= 0:
+                    self._close_window(veh)
                 if veh.vid == EGO_ID:
                     self._ego_crossed = True
+
+    def _close_window(self, veh: _Vehicle) -> None:
+        """End of the energy window: read SUMO's battery device there (the accounting check)."""
+        sim = self._sim
+        consumed = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyConsumed"))
+        regenerated = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyRegenerated"))
+        veh.battery_wh = consumed - regenerated
+        veh.window_closed = True
 
     def _check_faults(self) -> None:
         sim = self._sim
@@ -500,13 +549,14 @@ class PlatoonEnv:
         rows = []
         reward = 0.0
         for veh in ep.vehicles:
-            depart = veh.depart if veh.depart is not None else veh.scheduled_depart
             crossed = veh.cross is not None
             cross = veh.cross if crossed else end
-            delay = cross - depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
+            # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
+            delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
             reward += -mdp.weights.energy * veh.energy_wh - mdp.weights.delay * delay
             rows.append({
-                "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": depart,
+                "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,
+                "scheduled_depart_s": veh.scheduled_depart,
                 "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
                 "cross_signal": veh.cross_signal, "stops": veh.stops,
             })

@@ -100,7 +100,7 @@ def main(argv: list[str] | None = None) -> int:
     wall = time.perf_counter() - start
     vec.training = False
     spec = export_actor(model, vec, list(train_env.platoon.observation_names))
-    worst = check_export(spec, model, vec, train_env, seed=config.eval.seeds_from)
+    worst = check_export(spec, model, vec, train_env, seed=config.seeds.validation[0])
     if worst > 1e-4:
         print(f"error: the exported actor differs from SB3's by {worst:.2e}; nothing written", file=sys.stderr)
         return 1

@@ -16,7 +16,7 @@ import numpy as np
 from ars_dist.config import Config, from_dict
 from ars_dist.policy import LinearPolicy
 from workers import demand
-from workers.platoon_env import EGO_ID, PlatoonEnv, hdv_id
+from workers.platoon_env import EGO_ID, PlatoonEnv, depart_speed_arg, hdv_id
 from workers.rollouts import run_rollout
 
 
@@ -33,6 +33,7 @@ def _raw_idm_episode(env: PlatoonEnv, seed: int) -> tuple[float, int]:
         if a.depart <= preload:
             env._add_background(a)
     sim.simulationStep(preload)
+    arrivals = demand.hold_back(arrivals, "W", preload, preload + (env.n + 1) * sc.platoon.headway, env.dt)
     for a in arrivals:
         if a.depart > preload:
             env._add_background(a)
@@ -40,7 +41,7 @@ def _raw_idm_episode(env: PlatoonEnv, seed: int) -> tuple[float, int]:
     for i, vid in enumerate(ids):
         sim.vehicle.add(vid, "r_W_E", typeID="cav_idm" if i == 0 else "hdv",
                         depart=repr(preload + i * sc.platoon.headway), departLane="first", departPos="base",
-                        departSpeed=sc.platoon.depart_speed)
+                        departSpeed=depart_speed_arg(sc.platoon.depart_speed))
     last, steps, cap = ids[-1], 0, preload + env.config.mdp.horizon
     departed = False
     while True:
