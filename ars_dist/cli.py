@@ -15,7 +15,7 @@ from ars_dist import evaluation, ray_session, run_files
 from ars_dist.checkpoints import CheckpointError
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
-KNOWN_CONTROLLERS = ("ars", "idm", "glosa")
+KNOWN_CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
 
 
 class BadInput(Exception):
@@ -50,7 +50,7 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--allow-train-seeds", action="store_true",
                    help="accept --seeds inside the training range (results are then not held out)")
     e.add_argument("--controllers",
-                   help="comma-separated: ars,idm,glosa (default: ars,idm for a run, idm for a config)")
+                   help="comma-separated: ars,idm,glosa,sumo_idm (default: ars,idm for a run, idm for a config)")
     e.add_argument("--policy", dest="policies", action="append", default=[], metavar="LABEL=FILE",
                    help="also evaluate an MLP policy file of another library (ars_dist.mlp_policy) as LABEL")
     e.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")

@@ -37,10 +37,10 @@ class Turning(_Section):
 class Platoon(_Section):
     hdvs: int = Field(3, ge=1, le=7)
     headway: float = Field(2.0, gt=0)
-    # Insertion speed (the paper leaves it open): "max" = the highest safe speed ≤ V_max, as a platoon
-    # arriving from upstream; a number (m/s), e.g. 0 = a platoon starting from standstill, whose
-    # kinetic energy is then paid for inside the energy window.
-    depart_speed: Literal["max"] | float = "max"
+    # Insertion speed (the paper leaves it open): a number (m/s); 0 (SUMO's own default, which the
+    # paper's set-up would have used) = a platoon starting from standstill, its kinetic energy paid for
+    # inside the energy window; "max" = the highest safe speed ≤ V_max, as a platoon from upstream.
+    depart_speed: Literal["max"] | float = 0.0
 
     @model_validator(mode="after")
     def _check(self) -> Platoon:

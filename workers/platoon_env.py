@@ -30,7 +30,9 @@ STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped
 # episodes use warm slots, so no evaluation episode ever starts from a training pre-load.
 PREWARM_SEED_BASE = 50_000
 MOVING_SPEED = 1.0  # m/s: "having moved" — so creeping up to a red light is one stop, not several
-EGO_MODES = ("policy", "idm", "glosa")
+# idm: the ARS ego's null action (ã = +∞, so a = a_IDM of eq. 1–2 with the stop-line rule): the IDM row.
+# sumo_idm: the ego driven by SUMO's own IDM instead (its own junction logic and integration).
+EGO_MODES = ("policy", "idm", "glosa", "sumo_idm")
 # Observation fill values for a platoon HDV (eq. 5): before it departs it reports (0, 0); after it has
 # crossed the stop line it reports (L, V_max), i.e. "at the line, at free speed".
 
@@ -267,7 +269,7 @@ class PlatoonEnv:
         vehicles = []
         for i, vid in enumerate(ids):
             depart = t0 + i * sc.platoon.headway
-            vtype = ("cav_idm" if ego_mode == "idm" else "cav") if i == 0 else "hdv"
+            vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i == 0 else "hdv"
             sim.vehicle.add(
                 vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
                 departSpeed=depart_speed,
@@ -290,7 +292,9 @@ class PlatoonEnv:
         if ep is None or ep.ended_by:
             raise RuntimeError("step() called before reset() or after the episode ended")
         mdp = self.config.mdp
-        if ep.ego_mode == "glosa":
+        if ep.ego_mode == "idm":
+            action = math.inf  # the null action: the ego is the Python IDM of eq. 1–2
+        elif ep.ego_mode == "glosa":
             action = self._glosa_action()
         elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
             action = self._glosa_action() + action  # residual policy: θ = 0 is GLOSA
@@ -410,7 +414,7 @@ class PlatoonEnv:
         link_state = self._ego_link_state()
         record = None
         ego = ep.vehicles[0]
-        if ep.ego_mode != "idm" and ego.depart is not None and not self._ego_arrived:
+        if ep.ego_mode != "sumo_idm" and ego.depart is not None and not self._ego_arrived:
             record = self._command_ego(a_tilde, link_state)
         sim.simulationStep()
         ep.sumo_steps += 1

@@ -22,7 +22,7 @@ from ars_dist.running_stats import RunningStats
 from workers.env_factory import resolve
 from workers.rollouts import run_rollout
 
-CONTROLLERS = ("ars", "idm", "glosa")
+CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
 Params = tuple[np.ndarray, np.ndarray, np.ndarray]  # θ, observation mean, observation std
 
 
@@ -106,7 +106,7 @@ class RolloutWorker:
             if params is None:
                 raise ValueError("controller 'ars' needs a policy")
             rollout = run_rollout(env, task["seed"], LinearPolicy(*params))
-        elif controller in ("idm", "glosa"):
+        elif controller in ("idm", "glosa", "sumo_idm"):
             if not hasattr(env, "files"):
                 raise ValueError(f"controller '{controller}' needs the platoon env")
             rollout = run_rollout(env, task["seed"], lambda _obs: 0.0, ego_mode=controller)

@@ -76,7 +76,7 @@ class SimBench:
         for seed in seeds:
             self.env.share_preload = False  # the raw side pre-loads every episode too
             t = time.perf_counter()
-            rollout = run_rollout(self.env, seed, lambda _o: 0.0, ego_mode="idm")
+            rollout = run_rollout(self.env, seed, lambda _o: 0.0, ego_mode="sumo_idm")
             env_s += time.perf_counter() - t
             env_steps += rollout.info["sumo_steps"]
             t_raw, n = _raw_idm_episode(self.env, seed)
@@ -123,7 +123,7 @@ class SimBench:
         start = time.perf_counter()
         steps = 0
         for seed in seeds:
-            steps += run_rollout(env, seed, lambda _o: 0.0, ego_mode="idm").info["sumo_steps"]
+            steps += run_rollout(env, seed, lambda _o: 0.0, ego_mode="sumo_idm").info["sumo_steps"]
         wall = time.perf_counter() - start
         return {"rollout_s": wall / len(seeds), "us_per_controlled_step": 1e6 * wall / steps}
 
