@@ -96,7 +96,7 @@ def test_full_braking_policy_stops_and_hits_the_horizon_cap(make_env) -> None:
     expected = 0.0
     for v in info["vehicles"]:
         assert not v["crossed"]
-        assert v["delay_s"] == pytest.approx(end - v["depart_s"] - free_flow + 300.0, abs=1e-9)
+        assert v["delay_s"] == pytest.approx(end - v["scheduled_depart_s"] - free_flow + 300.0, abs=1e-9)
         expected -= 6.0 * v["energy_wh"] + v["delay_s"]
     assert info["return"] == pytest.approx(expected, rel=1e-12)
 
@@ -115,7 +115,7 @@ def test_episode_ends_when_the_last_hdv_crosses(make_env, hdvs: int) -> None:
     assert env._sim.simulation.getTime() == pytest.approx(last, abs=1e-9)
     for r in rows:
         assert r["cross_s"] > r["depart_s"] and r["energy_wh"] != 0.0
-        assert r["delay_s"] == pytest.approx(r["cross_s"] - r["depart_s"] - 500.0 / 13.88, abs=1e-9)
+        assert r["delay_s"] == pytest.approx(r["cross_s"] - r["scheduled_depart_s"] - 500.0 / 13.88, abs=1e-9)
 
 
 def test_signal_program_one_hot_and_remaining_time(make_env) -> None:
@@ -171,12 +171,16 @@ def test_prewarmed_states_share_the_preload_not_the_episode(make_env) -> None:
     env = make_env(Config().replace(**{"workers.prewarmed_states": 2}))
     policy = LinearPolicy(np.full(20, 0.05), np.zeros(20), np.ones(20))
     env.share_preload = False
-    fresh = run_rollout(env, 100002, policy)  # slot 0 simulated from scratch
+    fresh = run_rollout(env, 1_000_002, policy)  # training seed, slot 0 simulated from scratch
     env.share_preload = True
-    first = run_rollout(env, 100004, policy)  # slot 0 again: simulated once, then saved
-    cached = run_rollout(env, 100002, policy)  # slot 0 restored from the saved state
+    first = run_rollout(env, 1_000_004, policy)  # slot 0 again: simulated once, then saved
+    cached = run_rollout(env, 1_000_002, policy)  # slot 0 restored from the saved state
     assert cached.info == fresh.info and cached.observations.tobytes() == fresh.observations.tobytes()
     assert first.info["preload_s"] == fresh.info["preload_s"]  # the same pre-load …
     assert first.info["vehicles"] != fresh.info["vehicles"]  # … but each seed's own later traffic
-    other = run_rollout(env, 100003, policy)  # slot 1
+    other = run_rollout(env, 1_000_003, policy)  # slot 1
     assert other.info["preload_s"] != fresh.info["preload_s"]
+    # Evaluation seeds never start from a warm (training) pre-load: each simulates its own.
+    cold = make_env()
+    for seed in (100_002, 200_004):
+        assert run_rollout(env, seed, policy).info == run_rollout(cold, seed, policy).info

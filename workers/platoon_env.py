@@ -221,7 +221,8 @@ class PlatoonEnv:
             return
         for a in arrivals:
             self._add_background(a)
-        sim.simulationStep(preload)
+        if preload > 0:  # simulationStep(0) would still make one step
+            sim.simulationStep(preload)
         if self.share_preload:
             keep = max(1, self.config.workers.prewarmed_states)
             if len(self._saved_states) >= keep:  # the oldest state file is reused
@@ -256,7 +257,7 @@ class PlatoonEnv:
             later = demand.background(demand.episode_rngs(seed)[1], sc, until=until, prefix="bgx")
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
         self._preload(seed, preload_seed, preload, [a for a in arrivals if a.depart <= preload])
-        t0 = sim.simulation.getTime()
+        t0 = sim.simulation.getTime()  # a car added now for this time is inserted by the next step, on time
         # ego-approach arrivals due while the platoon enters queue behind it (platoon integrity)
         arrivals = demand.hold_back(arrivals, scenario_mod.EGO_APPROACH, t0, t0 + (self.n + 1) * sc.platoon.headway,
                                     self.dt)
@@ -299,10 +300,6 @@ class PlatoonEnv:
         elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
             action = self._glosa_action() + action  # residual policy: θ = 0 is GLOSA
         a_tilde = float(np.clip(action, mdp.a_min, mdp.a_max)) if not math.isnan(action) else mdp.a_min
-        for veh in ep.vehicles:
-            veh.step_energy_wh = 0.0
-            veh.step_distance = 0.0
-            veh.step_time = 0.0
         for _ in range(self.substeps):
             self._sim_step(a_tilde)
             if ep.ended_by:
@@ -318,6 +315,11 @@ class PlatoonEnv:
             reward = sum(-w.energy * v.step_energy_wh + w.delay * v.step_distance / self.vmax for v in ep.vehicles)
         else:
             reward = 0.0
+        # zeroed after use, not before: what accrued in reset() (the ego's insertion) counts in step one
+        for veh in ep.vehicles:
+            veh.step_energy_wh = 0.0
+            veh.step_distance = 0.0
+            veh.step_time = 0.0
         info: dict[str, Any] = {}
         if done:
             terminal, info = self._episode_info()
