@@ -11,7 +11,7 @@ from ars_dist.config import Config
 from ars_dist.mlp_policy import MLPSpec
 from ars_dist.pool import WorkerPool
 
-VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "cross_s")
+VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "scheduled_depart_s", "cross_s")
 
 
 def eval_seeds(config: Config, episodes: int | None = None) -> list[int]:

@@ -32,7 +32,9 @@ _NUMBER = {"type": "number"}
 _VEHICLE_STEP = {"type": "object", "properties": {
     "id": {"type": "string"}, "position": _NUMBER, "speed": _NUMBER, "energy_wh": _NUMBER}}
 _VEHICLE_EPISODE = {"type": "object", "properties": {
-    "id": {"type": "string"}, "energy_wh": _NUMBER, "delay_s": _NUMBER, "depart_s": _NUMBER, "cross_s": _NUMBER}}
+    "id": {"type": "string"}, "energy_wh": _NUMBER, "delay_s": _NUMBER,
+    "depart_s": {"type": ["number", "null"]},  # null: never inserted (the entrance stayed blocked)
+    "scheduled_depart_s": _NUMBER, "cross_s": _NUMBER}}
 SCHEMAS: dict[str, dict[str, Any]] = {
     STEP_TOPIC: {
         "title": "ars_dist.Step", "type": "object",
@@ -162,7 +164,7 @@ class RolloutLog:
         for rec in info.get("decision_records", []):
             stamp = start + int(round(rec["sim_time"] * _NS))
             self._add(STEP_TOPIC, stamp, {"iteration": iteration, "episode": episode, **rec})
-        vehicles = [{k: v[k] for k in ("id", "energy_wh", "delay_s", "depart_s", "cross_s")}
+        vehicles = [{k: v[k] for k in ("id", "energy_wh", "delay_s", "depart_s", "scheduled_depart_s", "cross_s")}
                     for v in info.get("vehicles", [])]
         end_s = max((v["cross_s"] for v in vehicles), default=0.0)
         self._add(EPISODE_TOPIC, start + int(round(end_s * _NS)), {

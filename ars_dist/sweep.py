@@ -216,6 +216,14 @@ def _grid_point(values: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in values.items() if k != "seed"}
 
 
+def _cut_episodes(res: dict[str, Any]) -> int:
+    """Episodes without the platoon across in one cell's result (a result.json from before the count:
+    from its episodes)."""
+    if "cut_episodes" in res:
+        return int(res["cut_episodes"])
+    return sum(1 for e in res.get("episodes", []) if not evaluation.crossed(e))
+
+
 def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """One row per grid point without its training seed: per controller the mean over seeds of the
     per-cell means, and the spread over training seeds."""
@@ -237,8 +245,7 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
                     row[f"ars_{short}_std_over_seeds"] = float(np.std(vals, ddof=1))
             # episodes without the platoon across: out of the energy means (evaluation.summarise), counted here
             row[f"{controller}_cut_episodes"] = sum(
-                evaluation.summarise(m["controllers"][controller]["episodes"])["cut_episodes"]
-                for m in members if controller in m["controllers"])
+                _cut_episodes(m["controllers"][controller]) for m in members if controller in m["controllers"])
         for controller in sweep.controllers:  # after every controller's means: IDM is the reference
             if controller != "idm" and "idm" in sweep.controllers:
                 base = row.get("idm_energy_wh")
@@ -248,8 +255,33 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
                 mine_d = row.get(f"{controller}_delay_s")
                 row[f"{controller}_delay_saved_pct"] = (
                     None if not base_d or mine_d is None else 100 * (base_d - mine_d) / base_d)
+        if "ars" in sweep.controllers and "glosa" in sweep.controllers:
+            row.update(paired_vs(members, "ars", "glosa"))
         rows.append(row)
     return rows
+
+
+def paired_vs(members: list[dict[str, Any]], a: str, b: str) -> dict[str, float | None]:
+    """a − b per evaluation episode on the same seed (common random numbers), pooled over the cells
+    of a grid point: mean and 95 % CI half-width of the return, energy (both across) and delay."""
+    diffs: dict[str, list[float]] = {"return": [], "energy_wh": [], "delay_s": []}
+    for m in members:
+        if a not in m["controllers"] or b not in m["controllers"]:
+            continue
+        theirs = {e["seed"]: e for e in m["controllers"][b].get("episodes", [])}
+        for e in m["controllers"][a].get("episodes", []):
+            other = theirs.get(e["seed"])
+            if other is None:
+                continue
+            diffs["return"].append(e["return"] - other["return"])
+            diffs["delay_s"].append(e["delay_per_vehicle_s"] - other["delay_per_vehicle_s"])
+            if evaluation.crossed(e) and evaluation.crossed(other):
+                diffs["energy_wh"].append(e["energy_per_vehicle_wh"] - other["energy_per_vehicle_wh"])
+    out: dict[str, float | None] = {}
+    for key, values in diffs.items():
+        st = evaluation.spread(values)
+        out[f"{a}_minus_{b}_{key}"], out[f"{a}_minus_{b}_{key}_ci95"] = st["mean"], st["ci95"]
+    return out
 
 
 def write_tables(sweep: Sweep, results: list[dict[str, Any]], out: Path) -> list[dict[str, Any]]:
@@ -273,6 +305,9 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
         head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]
         if c != "idm" and "idm" in sweep.controllers:
             head += [f"{c} energy saved", f"{c} delay saved"]
+    paired = "ars" in sweep.controllers and "glosa" in sweep.controllers
+    if paired:
+        head += ["ARS − GLOSA return", "ARS − GLOSA energy (Wh)", "ARS − GLOSA delay (s)"]
     lines = [f"# Sweep {sweep.name}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
     def fmt(x: Any, pct: bool = False) -> str:
@@ -289,7 +324,14 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
             cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s")), str(cut)]
             if c != "idm" and "idm" in sweep.controllers:
                 cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
+        if paired:
+            for key in ("return", "energy_wh", "delay_s"):
+                mean, ci = row.get(f"ars_minus_glosa_{key}"), row.get(f"ars_minus_glosa_{key}_ci95")
+                cells.append("–" if mean is None else f"{mean:+.2f}" + ("" if ci is None else f" ± {ci:.2f}"))
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", f"Evaluated on the {sweep.split} seeds. † some episodes did not end with the platoon across "
               "(the cut column): energy is over the others only."]
+    if paired:
+        lines.append("ARS − GLOSA: paired differences per evaluation seed (mean ± 95 % CI); a positive return "
+                     "and negative energy or delay favour ARS.")
     return "\n".join(lines) + "\n"

@@ -50,6 +50,13 @@ def test_train_then_eval_then_inspect(tmp_path: Path) -> None:
         assert [v["id"] for v in res["episodes"][0]["vehicles"]] == ["cav", "hdv1"]
     assert "| ars |" in proc.stdout and "| idm |" in proc.stdout
 
+    # Without --seeds: the first --episodes seeds of the test range (or of --split validation).
+    for split, first in (("test", 200000), ("validation", 100000)):
+        proc = run_cli("eval", str(run), "--episodes", "2", "--split", split, "--controllers", "idm",
+                       "--json", str(out))
+        assert proc.returncode == 0, proc.stderr
+        assert json.loads(out.read_text())["seeds"] == [first, first + 1]
+
     proc = run_cli("inspect", str(run), "--json")
     assert proc.returncode == 0, proc.stderr
     info = json.loads(proc.stdout)

@@ -92,3 +92,28 @@ def test_cli_env_factory_that_cannot_be_imported(tmp_path: Path) -> None:
     assert proc.returncode == 2
     assert "workers.env: cannot import module 'no_such_module'" in proc.stderr
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        (["seeds.test=[150000, 250000]"], "seeds: the validation and test seed ranges overlap"),
+        (["seeds.train=[0, 2000000]"], "seeds: the train and validation seed ranges overlap"),
+        (["eval.seeds_from=200000"], "eval.seeds_from: the training-time evaluation seeds 200000–200007 must lie "
+                                     "in the validation range seeds.validation 100000–199999"),
+    ],
+)
+def test_seed_ranges_are_disjoint_and_training_evaluation_is_validation(overrides: list[str], message: str) -> None:
+    with pytest.raises(config_mod.ConfigError) as err:
+        config_mod.load(CONFIGS / "quickstart.yaml", overrides)
+    assert str(err.value) == message
+
+
+def test_cli_refuses_eval_seeds_in_the_training_range(tmp_path: Path) -> None:
+    out = tmp_path / "eval.json"
+    proc = run_cli("eval", str(CONFIGS / "quickstart.yaml"), "--seeds", "999990:1000001", "--json", str(out),
+                   timeout=60)
+    assert proc.returncode == 2 and not out.exists()
+    assert proc.stderr.strip() == (
+        "error: --seeds 999990:1000001 overlaps the training range 1000000–2147483647 (validation "
+        "100000–199999, test 200000–299999); pass --allow-train-seeds to evaluate on training seeds anyway")

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from ars_dist import report, sweep
@@ -121,8 +122,26 @@ def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
             "idm": {"energy_per_vehicle_wh": 50.0, "delay_per_vehicle_s": 46.0, **metrics}}}
 
     w16, w61 = {"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}
-    rows = sweep.table_rows(sw, [result(w16, 0, 48.0), result(w61, 0, 20.0), result(w16, 1, 46.0),
-                                 result(w61, 1, 24.0)])
+    cut = result(w16, 1, 46.0)
+    cut["controllers"]["ars"]["cut_episodes"] = 2  # its energy mean is over the others (evaluation.summarise)
+    rows = sweep.table_rows(sw, [result(w16, 0, 48.0), result(w61, 0, 20.0), cut, result(w61, 1, 24.0)])
     assert [r["mdp.weights"] for r in rows] == [w16, w61]
     assert [r["ars_energy_wh"] for r in rows] == [47.0, 22.0] and rows[1]["ars_energy_saved_pct"] == 56.0
-    assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 56.0% | -8.7% | 50.00 | 46.00 |" in sweep.markdown(sw, rows)
+    assert [r["ars_cut_episodes"] for r in rows] == [2, 0]
+    table = sweep.markdown(sw, rows)
+    assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 0 | 56.0% | -8.7% | 50.00 | 46.00 | 0 |" in table
+    assert "| 1.0/6.0 | 2 | 47.00 † | 50.00 | 2 |" in table
+
+
+def test_paired_differences_vs_glosa_by_hand() -> None:
+    def ep(seed: int, ret: float, wh: float, s: float, ended: str = "crossed") -> dict:
+        return {"seed": seed, "return": ret, "energy_per_vehicle_wh": wh, "delay_per_vehicle_s": s, "ended_by": ended}
+
+    cell = {"controllers": {
+        "ars": {"episodes": [ep(1, -10.0, 20.0, 50.0), ep(2, -14.0, 22.0, 52.0), ep(3, -30.0, 5.0, 900.0, "horizon")]},
+        "glosa": {"episodes": [ep(1, -12.0, 30.0, 49.0), ep(2, -15.0, 31.0, 52.0), ep(3, -20.0, 33.0, 60.0)]}}}
+    out = sweep.paired_vs([cell], "ars", "glosa")
+    assert out["ars_minus_glosa_return"] == pytest.approx((2.0 + 1.0 - 10.0) / 3)
+    assert out["ars_minus_glosa_energy_wh"] == pytest.approx(-9.5)  # the cut episode has no energy to compare
+    assert out["ars_minus_glosa_energy_wh_ci95"] == pytest.approx(12.706 * np.sqrt(0.5) / np.sqrt(2))  # std √½
+    assert out["ars_minus_glosa_delay_s"] == pytest.approx((1.0 + 0.0 + 840.0) / 3)
