@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from ars_dist import config as config_mod
-from ars_dist import evaluation, ray_session, run_files
+from ars_dist import evaluation, provenance, ray_session, run_files
 from ars_dist.checkpoints import CheckpointError
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
@@ -275,8 +275,11 @@ def cmd_eval(args: argparse.Namespace) -> int:
             raise BadInput(f"--policy {label}: the file's observation layout ({len(spec.observation_names)} values) "
                            f"is not this scenario's ({len(expected)}: n = {config.scenario.platoon.hdvs} HDVs)")
     params = snapshot.params() if snapshot is not None else None
+    started = time.perf_counter()
     results = evaluation.evaluate(pool, controllers, seeds, params, external=external)
     doc = evaluation.report(config, seeds, results)
+    doc["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                                           {"config": config.sha256()})
     if args.json_out is not None:
         run_files.atomic_write_bytes(args.json_out, json.dumps(doc, indent=1).encode())
     print(evaluation.markdown_table(results))
@@ -317,7 +320,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     pool = _start_pool(sweep.base, args.workers, args.address)
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells ({done} already finished), {sweep.parallel} at a time on "
           f"{len(pool.actors)} workers → {out}", file=sys.stderr, flush=True)
+    started = time.perf_counter()
     sweep_mod.run(sweep, pool, out)
+    doc = provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                             {cell.cell_id: cell.config.sha256() for cell in sweep.cells})
+    doc["note"] = "wall_s is this invocation's: finished cells read back from an earlier run cost nothing"
+    run_files.atomic_write_bytes(out / provenance.FILE, json.dumps(doc, indent=1).encode())
     print((out / "results.md").read_text())
     return EXIT_OK
 

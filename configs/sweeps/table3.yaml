@@ -16,5 +16,5 @@ grid:
     - {energy: 5.0, delay: 1.0}
     - {energy: 6.0, delay: 1.0}
   seed: [0, 1, 2]
-controllers: [ars, idm]
+controllers: [ars, idm, glosa]
 parallel: 2
