@@ -1,0 +1,171 @@
+"""The README's tables, generated from the result files under `results/` (and checked against them).
+
+A README table sits between `<!-- results: KIND PATH -->` and `<!-- /results -->`; `render(KIND, PATH)`
+rebuilds it from the file, so a test can fail when the README and the results drift apart.
+`python -m ars_dist.results_tables README.md [--write]` prints every block as the files say it should
+be (or rewrites them in place);
+`python -m ars_dist.results_tables publish SWEEP_DIR results/NAME` copies a sweep's small files there.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shutil
+import sys
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+from ars_dist import evaluation
+from ars_dist import sweep as sweep_mod
+from ars_dist.sweep import paired_vs
+
+BLOCK = re.compile(r"<!-- results: (\S+) (\S+) -->\n(.*?)<!-- /results -->", re.S)
+PAPER_IDM = {"delay_per_vehicle_s": 57.98, "energy_per_vehicle_wh": 612.42 / 4}  # Table II, 1+3
+
+
+def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
+    if not st or st.get("mean") is None:
+        return "–"
+    ci = st.get("ci95")
+    return f"{st['mean']:.{digits}f}" + ("" if ci is None else f" ± {ci:.{digits}f}")
+
+
+def _signed(mean: float | None, ci: float | None) -> str:
+    return "–" if mean is None else f"{mean:+.2f}" + ("" if ci is None else f" ± {ci:.2f}")
+
+
+def _load(path: Path) -> dict[str, Any]:
+    return json.loads(path.read_text())
+
+
+def eval_table(path: Path) -> str:
+    """An `eval --json` document as the CLI prints it."""
+    return evaluation.markdown_table(_load(path)["controllers"])
+
+
+def idm_calibration(folder: Path) -> str:
+    """The IDM row (and SUMO's own IDM ego) for each insertion speed × energy window tried."""
+    lines = ["| insertion speed | energy window past the line | IDM delay/veh (s) | IDM energy/veh (Wh) "
+             "| SUMO-IDM ego delay/veh (s) | SUMO-IDM ego energy/veh (Wh) | seeds |",
+             "|---|---:|---:|---:|---:|---:|---|"]
+    for path in sorted(folder.glob("*.json")):
+        doc = _load(path)
+        cfg, res = doc["config"], doc["controllers"]
+        seeds = doc["seeds"]
+        cells = [str(cfg["scenario"]["platoon"]["depart_speed"]), f"{cfg['mdp']['energy_after_line']:g} m"]
+        for c in ("idm", "sumo_idm"):
+            cells += [_pm(res[c]["stats"]["delay_per_vehicle_s"]), _pm(res[c]["stats"]["energy_per_vehicle_wh"])]
+        lines.append("| " + " | ".join(cells) + f" | {seeds[0]}–{seeds[-1]} |")
+    lines.append(f"| paper (Table II, IDM) | – | {PAPER_IDM['delay_per_vehicle_s']:.2f} | "
+                 f"{PAPER_IDM['energy_per_vehicle_wh']:.2f} | – | – | – |")
+    return "\n".join(lines)
+
+
+def _point(values: dict[str, Any]) -> str:
+    parts = []
+    for key, value in values.items():
+        if key == "seed":
+            continue
+        text = "/".join(f"{v:g}" for v in value.values()) if isinstance(value, dict) else str(value)
+        parts.append(f"{key.split('.')[-1]} {text}")
+    return ", ".join(parts)
+
+
+def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
+    """Per grid point of a sweep: a and b's return, energy and delay (mean ± 95 % CI over the evaluation
+    seeds) and the paired differences, with the verdict of issue 11's criterion."""
+    doc = _load(path)
+    lines = [f"| grid point | {a} return | {b} return | {a} − {b} return | {a} energy/veh (Wh) | {b} energy/veh (Wh) "
+             f"| {a} delay/veh (s) | {b} delay/veh (s) | {a} − {b} energy | {a} − {b} delay | cut ({a}/{b}) "
+             f"| {a} ≥ {b} |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    for cell in doc["cells"]:
+        ra, rb = cell["controllers"][a], cell["controllers"][b]
+        d = paired_vs([cell], a, b)
+        diff = {key: _signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
+                for key in ("return", "energy_wh", "delay_s")}
+
+        ret, ret_ci = d[f"{a}_minus_{b}_return"], d[f"{a}_minus_{b}_return_ci95"] or 0.0
+        e_mean, e_ci = d[f"{a}_minus_{b}_energy_wh"], d[f"{a}_minus_{b}_energy_wh_ci95"] or 0.0
+        s_mean, s_ci = d[f"{a}_minus_{b}_delay_s"], d[f"{a}_minus_{b}_delay_s_ci95"] or 0.0
+        # b dominates a when it is better on both energy and delay beyond the paired 95 % CI
+        dominated = e_mean is not None and e_mean - e_ci > 0 and s_mean - s_ci > 0
+        verdict = ("yes" if ret >= 0 else ("within CI" if ret + ret_ci >= 0 else "no")) + (
+            f", dominated by {b}" if dominated else "")
+        cut = f"{ra.get('cut_episodes', 0)}/{rb.get('cut_episodes', 0)}"
+        lines.append(
+            f"| {_point(cell['values'])} | {_pm(ra['stats']['return'], 1)} | {_pm(rb['stats']['return'], 1)} | "
+            f"{diff['return']} | {_pm(ra['stats']['energy_per_vehicle_wh'])} | "
+            f"{_pm(rb['stats']['energy_per_vehicle_wh'])} | {_pm(ra['stats']['delay_per_vehicle_s'])} | "
+            f"{_pm(rb['stats']['delay_per_vehicle_s'])} | {diff['energy_wh']} | {diff['delay_s']} | {cut} | "
+            f"{verdict} |")
+    seeds = doc["cells"][0]["seeds"] if doc["cells"] else []
+    split = doc["cells"][0].get("split", "test") if doc["cells"] else "test"
+    lines.append("")
+    lines.append(f"{len(seeds)} {split} seeds ({seeds[0]}–{seeds[-1]}); paired differences per seed, mean ± 95 % CI."
+                 if seeds else "no cells")
+    return "\n".join(lines)
+
+
+def sweep_table(path: Path) -> str:
+    """A sweep's results table (`results.md`), rebuilt from the cells in its `results.json`."""
+    doc = _load(path)
+    cells = doc["cells"]
+    controllers = [c for c in ("ars", "idm", "glosa") if cells and c in cells[0]["controllers"]]
+    spec = SimpleNamespace(name=doc["sweep"], controllers=controllers,
+                           split=cells[0].get("split", "test") if cells else "test")
+    text = sweep_mod.markdown(spec, sweep_mod.table_rows(spec, cells))
+    return text.split("\n", 2)[-1]  # without the "# Sweep NAME" heading
+
+
+KINDS = {"eval": eval_table, "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
+
+
+def render(kind: str, path: str, root: Path) -> str:
+    if kind not in KINDS:
+        raise ValueError(f"unknown results table kind '{kind}' (choose from {', '.join(KINDS)})")
+    return KINDS[kind](root / path)
+
+
+def blocks(readme: Path) -> list[tuple[str, str, str]]:
+    """(kind, path, text between the markers) for every results block of a README."""
+    return [(m.group(1), m.group(2), m.group(3)) for m in BLOCK.finditer(readme.read_text())]
+
+
+def publish(sweep_dir: Path, dest: Path) -> None:
+    """Copy a finished sweep's small files into `results/NAME`: tables, provenance, each cell's resolved
+    config, report figures (no checkpoints, no MCAP)."""
+    dest.mkdir(parents=True, exist_ok=True)
+    for name in ("results.json", "results.csv", "results.md", "provenance.json"):
+        shutil.copy2(sweep_dir / name, dest / name)
+    for cell in sorted((sweep_dir / "cells").iterdir()):
+        (dest / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
+        shutil.copy2(cell / "run" / "config.yaml", dest / "cells" / cell.name / "config.yaml")
+    for png in sorted((sweep_dir / "report").glob("*.png")) if (sweep_dir / "report").is_dir() else []:
+        (dest / "report").mkdir(exist_ok=True)
+        shutil.copy2(png, dest / "report" / png.name)
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = list(argv if argv is not None else sys.argv[1:])
+    if argv[:1] == ["publish"] and len(argv) == 3:
+        publish(Path(argv[1]), Path(argv[2]))
+        return 0
+    write = "--write" in argv
+    argv = [a for a in argv if a != "--write"]
+    readme = Path((argv or ["README.md"])[0])
+    if write:  # fill every block in place from its file
+        text = BLOCK.sub(lambda m: f"<!-- results: {m.group(1)} {m.group(2)} -->\n"
+                                   f"{render(m.group(1), m.group(2), readme.parent)}\n<!-- /results -->",
+                         readme.read_text())
+        readme.write_text(text)
+        return 0
+    for kind, path, _text in blocks(readme):
+        print(f"<!-- results: {kind} {path} -->\n{render(kind, path, readme.parent)}\n<!-- /results -->\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,74 @@
+"""The README's numbers and the files under results/: every results table in the README is what its
+file generates, and every result file names a commit of this repository and the config it ran."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+import yaml
+
+from ars_dist import results_tables
+from ars_dist.config import from_dict
+
+REPO = Path(__file__).resolve().parents[1]
+README = REPO / "README.md"
+BLOCKS = results_tables.blocks(README)
+
+
+def _provenances() -> list[Path]:
+    return sorted(REPO.glob("results/**/provenance.json"))
+
+
+def _eval_docs() -> list[Path]:
+    return sorted(p for p in REPO.glob("results/**/*.json")
+                  if p.name not in ("provenance.json", "results.json", "result.json"))
+
+
+def test_the_readme_has_results_blocks() -> None:
+    assert {kind for kind, _path, _text in BLOCKS} >= {"eval", "idm_calibration", "versus"}
+
+
+@pytest.mark.parametrize(("kind", "path", "text"), BLOCKS, ids=[f"{k}:{p}" for k, p, _t in BLOCKS])
+def test_readme_table_matches_its_results_file(kind: str, path: str, text: str) -> None:
+    assert text.strip() == results_tables.render(kind, path, REPO).strip(), (
+        f"README block {kind} {path} is stale: run `python -m ars_dist.results_tables README.md`")
+
+
+def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:
+    kind, path, text = next(b for b in BLOCKS if b[0] == "eval")
+    doc = json.loads((REPO / path).read_text())
+    res = next(iter(doc["controllers"].values()))
+    res["stats"]["delay_per_vehicle_s"]["mean"] += 0.01
+    (tmp_path / "doc.json").write_text(json.dumps(doc))
+    assert results_tables.render(kind, "doc.json", tmp_path).strip() != text.strip()
+
+
+def _commit_exists(commit: str) -> bool:
+    proc = subprocess.run(["git", "-C", str(REPO), "cat-file", "-e", f"{commit}^{{commit}}"], capture_output=True)
+    return proc.returncode == 0
+
+
+@pytest.mark.parametrize("path", _eval_docs(), ids=lambda p: str(p.relative_to(REPO)))
+def test_eval_documents_name_their_commit_and_config(path: Path) -> None:
+    doc = json.loads(path.read_text())
+    prov = doc["provenance"]
+    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"][:2] == ["ars-dist", "eval"]
+    if prov.get("written_by") == "hand":  # the code of that commit wrote no provenance; its config format differs
+        assert doc["config_sha256"] == prov["config_sha256"]["config"]
+        return
+    sha = from_dict(doc["config"]).sha256()
+    assert sha == doc["config_sha256"] == prov["config_sha256"]["config"]
+
+
+@pytest.mark.parametrize("path", _provenances(), ids=lambda p: str(p.relative_to(REPO)))
+def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
+    prov = json.loads(path.read_text())
+    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"][:2] == ["ars-dist", "sweep"]
+    results = json.loads((path.parent / "results.json").read_text())
+    assert {c["cell"] for c in results["cells"]} == set(prov["config_sha256"])
+    for cell in results["cells"]:
+        config = from_dict(yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text()))
+        assert config.sha256() == cell["config_sha256"] == prov["config_sha256"][cell["cell"]]
