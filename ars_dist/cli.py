@@ -364,7 +364,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         raise BadInput(f"--json: directory {args.json_out.parent} does not exist")
     ray_session.start(None, 2)
     print("benchmarking (a few minutes)…", file=sys.stderr, flush=True)
+    started = time.perf_counter()
     result = bench.run(config, episodes=args.episodes, growth=args.growth)
+    result["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                                              {"config": config.sha256()})
     text = json.dumps(result, indent=1)
     if args.json_out is not None:
         run_files.atomic_write_bytes(args.json_out, text.encode())

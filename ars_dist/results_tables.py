@@ -120,7 +120,38 @@ def sweep_table(path: Path) -> str:
     return text.split("\n", 2)[-1]  # without the "# Sweep NAME" heading
 
 
-KINDS = {"eval": eval_table, "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
+def bench_table(path: Path) -> str:
+    """`ars-dist bench --json` as the ratio table (measured side by side in one run)."""
+    doc = _load(path)
+    rows = [
+        ("env_over_raw", f"{doc['env_over_raw']:.2f}", "≤ 1.25",
+         f"one env rollout (ego on SUMO's IDM) / the same episode in SUMO alone ({doc['env_steps_per_s']:.0f} vs "
+         f"{doc['raw_steps_per_s']:.0f} controlled steps/s)"),
+        ("traci_over_libsumo", f"{doc['traci_over_libsumo']:.1f}", "–",
+         "the env on TraCI / on libsumo, same policy and seeds (results identical: "
+         f"{doc['traci_identical_to_libsumo']})"),
+        ("speedup_vs_traci_loop", f"{doc['speedup_vs_traci_loop']:.1f}", "≥ 20",
+         f"one iteration's rollouts: a single-process TraCI loop ({doc['traci_loop_s']:.0f} s) / the service on 2 "
+         f"workers ({doc['iteration_rollout_wall_s']['2']:.1f} s); same returns: {doc['traci_loop_same_returns']}"),
+        ("parallel_efficiency", f"{doc['parallel_efficiency']:.2f}", "≥ 0.90",
+         "Σ worker busy time / (2 × rollout wall time)"),
+        ("scaling_1_over_2", f"{doc['scaling_1_over_2']:.2f}", "–",
+         "rollout wall time of an iteration, 1 worker / 2 workers"),
+        ("driver_overhead", f"{100 * doc['driver_overhead']:.2f} %", "≤ 3 %",
+         "share of training-iteration wall time outside the rollouts"),
+        ("logging_cost", f"{100 * doc['logging_cost']:.1f} %", "≤ 10 %",
+         "iteration wall time with MCAP `all` every iteration vs `none`"),
+        ("worker peak RSS", f"{doc['worker_peak_rss_mb']:.0f} MB", "≤ 250 MB",
+         "one rollout worker (Ray worker + libsumo)"),
+        ("driver peak RSS", f"{doc['driver_peak_rss_mb']:.0f} MB", "–", ""),
+    ]
+    lines = ["| ratio | measured | goal | what |", "|---|---:|---:|---|"]
+    lines += [f"| `{name}` | {value} | {goal} | {what} |" for name, value, goal, what in rows]
+    return "\n".join(lines)
+
+
+KINDS = {"bench": bench_table, "eval": eval_table, "idm_calibration": idm_calibration, "versus": versus,
+         "sweep": sweep_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:

@@ -52,10 +52,12 @@ def _commit_exists(commit: str) -> bool:
 
 
 @pytest.mark.parametrize("path", _eval_docs(), ids=lambda p: str(p.relative_to(REPO)))
-def test_eval_documents_name_their_commit_and_config(path: Path) -> None:
+def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     doc = json.loads(path.read_text())
     prov = doc["provenance"]
-    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"][:2] == ["ars-dist", "eval"]
+    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"][0] == "ars-dist"
+    if "controllers" not in doc:  # a bench document: its config is the one named on its command line
+        return
     if prov.get("written_by") == "hand":  # the code of that commit wrote no provenance; its config format differs
         assert doc["config_sha256"] == prov["config_sha256"]["config"]
         return
