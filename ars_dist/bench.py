@@ -11,7 +11,6 @@ logging_cost          iteration wall time with MCAP `all` every iteration / with
 
 from __future__ import annotations
 
-import os
 import platform
 import resource
 import tempfile
@@ -21,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist import ars
+from ars_dist import ars, provenance
 from ars_dist.config import Config
 from ars_dist.pool import WorkerPool
 from ars_dist.run_files import RunDir
@@ -29,15 +28,7 @@ from ars_dist.trainer import TrainState, run_iteration, train
 
 
 def _machine() -> dict[str, Any]:
-    cpu = ""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return {"cpus": os.cpu_count(), "cpu": cpu, "python": platform.python_version(), "sumo": "1.28.0"}
+    return {**provenance.machine(), "python": platform.python_version(), "sumo": "1.28.0"}
 
 
 def _iteration_tasks(config: Config, dim: int, j: int) -> list[dict[str, Any]]:
