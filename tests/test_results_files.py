@@ -18,13 +18,15 @@ README = REPO / "README.md"
 BLOCKS = results_tables.blocks(README)
 
 
-def _provenances() -> list[Path]:
-    return sorted(REPO.glob("results/**/provenance.json"))
+def _provenances(sweeps: bool = True) -> list[Path]:
+    """provenance.json files beside a sweep's results.json (or, with sweeps=False, the others)."""
+    return sorted(p for p in REPO.glob("results/**/provenance.json") if (p.parent / "results.json").exists() == sweeps)
 
 
 def _eval_docs() -> list[Path]:
+    """Result documents that carry their own provenance block (eval --json, bench --json)."""
     return sorted(p for p in REPO.glob("results/**/*.json")
-                  if p.name not in ("provenance.json", "results.json", "result.json"))
+                  if p.name not in ("provenance.json", "results.json", "result.json", "ppo_training.json"))
 
 
 def test_the_readme_has_results_blocks() -> None:
@@ -74,3 +76,9 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
     for cell in results["cells"]:
         config = from_dict(yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text()))
         assert config.sha256() == cell["config_sha256"] == prov["config_sha256"][cell["cell"]]
+
+
+@pytest.mark.parametrize("path", _provenances(sweeps=False), ids=lambda p: str(p.relative_to(REPO)))
+def test_other_results_name_an_existing_commit_and_their_command(path: Path) -> None:
+    prov = json.loads(path.read_text())
+    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"] and prov["wall_s"] > 0
