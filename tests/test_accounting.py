@@ -148,6 +148,18 @@ def test_distributed_reward_sums_to_the_episodic_return_and_values_time(make_env
         assert abs(dr - (-6.0 * energy)) > 4 * 5.0
 
 
+def test_distributed_reward_equals_the_episodic_return_when_the_episode_is_cut(make_env) -> None:
+    # Full braking from standstill: nobody moves, the horizon cuts the episode with every car short.
+    returns = {}
+    for reward in ("episodic", "distributed"):
+        env = make_env(**{"mdp.reward": reward, "mdp.horizon": 60})
+        returns[reward] = _episode(env, 200_003, lambda _o: -4.5)
+        env.close()
+    (er, info), (dr, _) = returns["episodic"], returns["distributed"]
+    assert info["ended_by"] == "horizon" and not any(v["crossed"] for v in info["vehicles"])
+    assert dr == pytest.approx(er, rel=1e-9)
+
+
 def test_idm_row_is_the_null_action_of_the_ars_ego(make_env) -> None:
     env = make_env()
     for seed in (200_003, 200_004, 200_005):

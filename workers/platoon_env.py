@@ -329,8 +329,10 @@ class PlatoonEnv:
                 # both distributed rewards still pay the cut-off penalty, so every reward sees it
                 uncrossed = [v for v in ep.vehicles if v.cross is None]
                 reward -= w.delay * mdp.incomplete_delay_penalty * len(uncrossed)
-                if mdp.reward == "distributed":  # and the distance still to go, as the delay of eq. 15 does
-                    reward -= w.delay * sum(self.lane_length - v.last_pos for v in uncrossed) / self.vmax
+                if mdp.reward == "distributed":
+                    # eq. 15 at a cut subtracts the whole free-flow time L/V_max from the time spent; the
+                    # steps credited only the distance covered, so the rest is credited here
+                    reward += w.delay * sum(self.lane_length - v.last_pos for v in uncrossed) / self.vmax
         ep.reward_sum += reward
         obs = self._observe()
         if ep.decision_records is not None:
