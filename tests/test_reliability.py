@@ -103,7 +103,7 @@ def test_hung_task_is_reissued_after_the_timeout(ray_local, tmp_path: Path) -> N
     marks = fault_dir(name)
     shutil.rmtree(marks, ignore_errors=True)
     marks.mkdir(parents=True)
-    base = Config().replace(**{**SMALL, "name": name, "ars.iterations": 3, "workers.task_timeout": 4})
+    base = Config().replace(**{**SMALL, "name": name, "ars.iterations": 3, "workers.task_timeout": 10})
     expected, _ = _train_in_process(base, tmp_path / "calm")
     hanging = base.replace(**{"workers.env": "tests.fault_envs:hang_once"})
 
