@@ -33,15 +33,15 @@ def _raw_idm_episode(env: PlatoonEnv, seed: int) -> tuple[float, int]:
         if a.depart <= preload:
             env._add_background(a)
     sim.simulationStep(preload)
-    start = preload
-    arrivals = demand.hold_back(arrivals, "W", start, start + (env.n + 1) * sc.platoon.headway, env.dt)
+    t0 = preload  # the platoon's start, as in PlatoonEnv.reset
+    arrivals = demand.hold_back(arrivals, "W", t0, t0 + (env.n + 1) * sc.platoon.headway, env.dt)
     for a in arrivals:
         if a.depart > preload:
             env._add_background(a)
     ids = [EGO_ID] + [hdv_id(i) for i in range(1, env.n + 1)]
     for i, vid in enumerate(ids):
         sim.vehicle.add(vid, "r_W_E", typeID="cav_idm" if i == 0 else "hdv",
-                        depart=repr(start + i * sc.platoon.headway), departLane="first", departPos="base",
+                        depart=repr(t0 + i * sc.platoon.headway), departLane="first", departPos="base",
                         departSpeed=depart_speed_arg(sc.platoon.depart_speed))
     last, steps, cap = ids[-1], 0, preload + env.config.mdp.horizon
     departed = False
