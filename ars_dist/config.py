@@ -7,11 +7,12 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 
 class ConfigError(ValueError):
@@ -42,11 +43,19 @@ class Platoon(_Section):
     # inside the energy window; "max" = the highest safe speed ≤ V_max, as a platoon from upstream.
     depart_speed: Literal["max"] | float = 0.0
 
-    @model_validator(mode="after")
-    def _check(self) -> Platoon:
-        if self.depart_speed != "max" and not 0 <= self.depart_speed < 1e3:
-            raise ValueError("depart_speed must be 'max' or a speed ≥ 0 (m/s)")
-        return self
+    @field_validator("depart_speed", mode="before")
+    @classmethod
+    def _speed(cls, value: Any) -> str | float:
+        # one message for both forms (a plain union would report its members' errors, not the key's)
+        if value == "max":
+            return value
+        try:
+            speed = float(value) if not isinstance(value, bool) else math.nan
+        except (TypeError, ValueError):
+            speed = math.nan
+        if not 0 <= speed < 1e3:
+            raise ValueError(f"must be 'max' or a speed in m/s with 0 ≤ speed < 1000, got {value!r}")
+        return speed
 
 
 class Signal(_Section):

@@ -140,6 +140,13 @@ def report(config: Config, seeds: list[int], results: dict[str, dict[str, Any]])
     return {"config_sha256": config.sha256(), "seeds": seeds, "controllers": results, "config": config.to_dict()}
 
 
+def signed(mean: float | None, ci: float | None, digits: int = 2) -> str:
+    """A difference as "+m ± ci" (the paired tables), "–" when there is none."""
+    if mean is None:
+        return "–"
+    return f"{mean:+.{digits}f}" + ("" if ci is None else f" ± {ci:.{digits}f}")
+
+
 def _fmt(x: float | None, digits: int = 2) -> str:
     return "–" if x is None else f"{x:.{digits}f}"
 

@@ -32,10 +32,6 @@ def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
     return f"{st['mean']:.{digits}f}" + ("" if ci is None else f" ± {ci:.{digits}f}")
 
 
-def _signed(mean: float | None, ci: float | None) -> str:
-    return "–" if mean is None else f"{mean:+.2f}" + ("" if ci is None else f" ± {ci:.2f}")
-
-
 def _load(path: Path) -> dict[str, Any]:
     return json.loads(path.read_text())
 
@@ -84,7 +80,7 @@ def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
     for cell in doc["cells"]:
         ra, rb = cell["controllers"][a], cell["controllers"][b]
         d = paired_vs([cell], a, b)
-        diff = {key: _signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
+        diff = {key: evaluation.signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
                 for key in ("return", "energy_wh", "delay_s")}
 
         ret, ret_ci = d[f"{a}_minus_{b}_return"], d[f"{a}_minus_{b}_return_ci95"] or 0.0

@@ -326,8 +326,8 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
                 cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
         if paired:
             for key in ("return", "energy_wh", "delay_s"):
-                mean, ci = row.get(f"ars_minus_glosa_{key}"), row.get(f"ars_minus_glosa_{key}_ci95")
-                cells.append("–" if mean is None else f"{mean:+.2f}" + ("" if ci is None else f" ± {ci:.2f}"))
+                diff = f"ars_minus_glosa_{key}"
+                cells.append(evaluation.signed(row.get(diff), row.get(f"{diff}_ci95")))
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", f"Evaluated on the {sweep.split} seeds. † some episodes did not end with the platoon across "
               "(the cut column): energy is over the others only."]

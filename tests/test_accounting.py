@@ -82,10 +82,18 @@ def test_hold_back_keeps_every_arrival_and_only_moves_the_window() -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("hdvs", [1, 3, 7])
 def test_platoon_stays_whole_on_the_approach(make_env, hdvs: int) -> None:
-    # 100 seeds outside every named range; without hold_back 10 of 20 such 1+3 episodes broke it.
+    # 100 seeds outside every named range (the check itself is shown to fail without hold_back below).
     env = make_env(**{"scenario.platoon.hdvs": hdvs})
     broken = {seed: bad for seed in range(300_000, 300_100) if (bad := _lane_order_violations(env, seed))}
     assert broken == {}
+
+
+def test_the_integrity_check_catches_a_broken_platoon(make_env, monkeypatch: pytest.MonkeyPatch) -> None:
+    # The same check with the hold-back rule switched off must find background cars inside the platoon,
+    # or the test above could not fail.
+    monkeypatch.setattr(demand, "hold_back", lambda arrivals, *_args: arrivals)
+    env = make_env()
+    assert sum(bool(_lane_order_violations(env, seed)) for seed in range(300_000, 300_020)) >= 5
 
 
 def test_insertion_wait_counts_as_delay(make_env) -> None:
