@@ -321,10 +321,12 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells ({done} already finished), {sweep.parallel} at a time on "
           f"{len(pool.actors)} workers → {out}", file=sys.stderr, flush=True)
     started = time.perf_counter()
-    sweep_mod.run(sweep, pool, out)
+    results = sweep_mod.run(sweep, pool, out)
     doc = provenance.collect(provenance.command_line(), time.perf_counter() - started,
                              {cell.cell_id: cell.config.sha256() for cell in sweep.cells})
-    doc["note"] = "wall_s is this invocation's: finished cells read back from an earlier run cost nothing"
+    doc["note"] = ("wall_s is this invocation's: finished cells read back from an earlier run cost nothing; "
+                   "cells gives each cell's own commit and wall time")
+    doc["cells"] = sweep_mod.cell_provenance(results)
     run_files.atomic_write_bytes(out / provenance.FILE, json.dumps(doc, indent=1).encode())
     print((out / "results.md").read_text())
     return EXIT_OK

@@ -14,6 +14,7 @@ import itertools
 import json
 import logging
 import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ars_dist import evaluation
+from ars_dist import evaluation, provenance
 from ars_dist.config import Config, ConfigError, load
 from ars_dist.pool import WorkerPool
 from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes
@@ -142,6 +143,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
             raise SweepStopped(cell.cell_id)
 
     check({})
+    started = time.perf_counter()
     state = train(cell.config, pool, RunDir.create(run_path, cell.config), check)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     mean, std = state.stats.mean_std()
@@ -160,7 +162,10 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
         results.update(cached)
     evaluation.improvement(results)
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "split": split, "seeds": seeds, "controllers": results}
+              "split": split, "seeds": seeds, "controllers": results,
+              # per cell: a sweep resumed at a later commit keeps what made each cell
+              "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                                               {cell.cell_id: cell.config.sha256()})}
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
 
@@ -209,6 +214,15 @@ def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     executor.shutdown()
     write_tables(sweep, results, out)
     return results
+
+
+def cell_provenance(results: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Each cell's commit, wall time and finish time (None for a cell finished before cells kept theirs)."""
+    out = {}
+    for res in results:
+        prov = res.get("provenance") or {}
+        out[res["cell"]] = {k: prov.get(k) for k in ("commit", "dirty", "wall_s", "finished_utc")}
+    return out
 
 
 def _grid_point(values: dict[str, Any]) -> dict[str, Any]:

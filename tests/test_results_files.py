@@ -3,6 +3,7 @@ file generates, and every result file names a commit of this repository and the 
 
 from __future__ import annotations
 
+import hashlib
 import json
 import subprocess
 from pathlib import Path
@@ -11,7 +12,7 @@ import pytest
 import yaml
 
 from ars_dist import results_tables
-from ars_dist.config import from_dict
+from ars_dist.config import canonical_json, from_dict
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
@@ -48,6 +49,12 @@ def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:
     assert results_tables.render(kind, "doc.json", tmp_path).strip() != text.strip()
 
 
+def _sha(config: dict) -> str:
+    """The hash the run recorded, of the config as written (not re-resolved: a key added since, with its
+    default, must not make an old result look like another config)."""
+    return hashlib.sha256(canonical_json(config).encode()).hexdigest()
+
+
 def _commit_exists(commit: str) -> bool:
     proc = subprocess.run(["git", "-C", str(REPO), "cat-file", "-e", f"{commit}^{{commit}}"], capture_output=True)
     return proc.returncode == 0
@@ -63,8 +70,8 @@ def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     if prov.get("written_by") == "hand":  # the code of that commit wrote no provenance; its config format differs
         assert doc["config_sha256"] == prov["config_sha256"]["config"]
         return
-    sha = from_dict(doc["config"]).sha256()
-    assert sha == doc["config_sha256"] == prov["config_sha256"]["config"]
+    from_dict(doc["config"])  # still a valid config for today's code
+    assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
 
 
 @pytest.mark.parametrize("path", _provenances(), ids=lambda p: str(p.relative_to(REPO)))
@@ -74,8 +81,11 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
     results = json.loads((path.parent / "results.json").read_text())
     assert {c["cell"] for c in results["cells"]} == set(prov["config_sha256"])
     for cell in results["cells"]:
-        config = from_dict(yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text()))
-        assert config.sha256() == cell["config_sha256"] == prov["config_sha256"][cell["cell"]]
+        config = yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text())
+        from_dict(config)  # still a valid config for today's code
+        assert _sha(config) == cell["config_sha256"] == prov["config_sha256"][cell["cell"]]
+    for cell_id, made in prov.get("cells", {}).items():  # sweeps since cells kept their own provenance
+        assert made["commit"] is None or _commit_exists(made["commit"]), cell_id
 
 
 @pytest.mark.parametrize("path", _provenances(sweeps=False), ids=lambda p: str(p.relative_to(REPO)))

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ars_dist import report, sweep
+from ars_dist import provenance, report, sweep
 from ars_dist.pool import WorkerPool
 from ars_dist.run_files import RunDir
 from tests.helpers import run_cli
@@ -58,6 +58,12 @@ def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
     again = sweep.run(sw, pool, out)  # every cell finished: nothing is trained again
     assert again == results
     assert {p: p.stat().st_mtime_ns for p in out.glob("cells/*/run/metrics.jsonl")} == stamps
+    # each cell keeps what made it, so a sweep resumed at a later commit still says which cell ran where
+    head = provenance.git_commit()["commit"]
+    cells = sweep.cell_provenance(again)
+    assert set(cells) == {"seed=0", "seed=1"} and {c["commit"] for c in cells.values()} == {head}
+    assert all(c["wall_s"] > 0 for c in cells.values())
+    assert results[0]["provenance"]["config_sha256"] == {"seed=0": sw.cells[0].config.sha256()}
 
 
 def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
