@@ -146,7 +146,25 @@ def bench_table(path: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS = {"bench": bench_table, "eval": eval_table, "idm_calibration": idm_calibration, "versus": versus,
+def bench_growth_table(path: Path) -> str:
+    """`ars-dist bench --growth --json` as three tables: rollout cost vs n and demand, iteration time vs K."""
+    growth = _load(path)["growth"]
+
+    def table(title: str, by: dict[str, Any], rows: list[tuple[str, str, str]]) -> list[str]:
+        keys = list(by)
+        out = [f"| {title} | " + " | ".join(keys) + " |", "|---|" + "---:|" * len(keys)]
+        for label, field, fmt in rows:
+            out.append(f"| {label} | " + " | ".join(format(by[k][field] if field else by[k], fmt) for k in keys) + " |")
+        return out + [""]
+
+    per_rollout = [("s per rollout", "rollout_s", ".2f"), ("µs per SUMO step", "us_per_controlled_step", ".0f")]
+    lines = table("platoon 1+n", growth["rollout_s_by_hdvs"], per_rollout)
+    lines += table("demand (veh/h per approach)", growth["rollout_s_by_demand"], per_rollout)
+    lines += table("directions K", growth["iteration_s_by_directions"], [("s per iteration", "", ".2f")])
+    return "\n".join(lines).rstrip()
+
+
+KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table, "idm_calibration": idm_calibration, "versus": versus,
          "sweep": sweep_table}
 
 
