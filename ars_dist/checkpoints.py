@@ -13,6 +13,7 @@ import json
 import logging
 import os
 import shutil
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -20,7 +21,8 @@ from typing import Any
 import numpy as np
 
 from ars_dist import __version__
-from ars_dist.config import Config, from_dict
+from ars_dist.config import Config, ConfigError, from_dict
+from ars_dist.policy import stored_params_problem
 from ars_dist.running_stats import RunningStats
 
 log = logging.getLogger(__name__)
@@ -33,6 +35,12 @@ MANIFEST_FILE = "MANIFEST.json"
 
 class CheckpointError(ValueError):
     """No usable checkpoint, or one that does not fit the config given."""
+
+
+class DamagedCheckpoint(CheckpointError):
+    def __init__(self, path: Path, problem: str):
+        super().__init__(f"checkpoint {path} is damaged: {problem}")
+        self.problem = problem
 
 
 @dataclass(frozen=True)
@@ -113,6 +121,8 @@ def _verify(path: Path) -> str | None:
         manifest = json.loads((path / MANIFEST_FILE).read_text())
     except (OSError, ValueError):
         return "no readable manifest"
+    if not isinstance(manifest, dict):
+        return "its manifest is not a JSON object"
     for name in (STATE_FILE, META_FILE):
         try:
             digest = _sha256((path / name).read_bytes())
@@ -126,16 +136,32 @@ def _verify(path: Path) -> str | None:
 def load_dir(path: Path) -> Checkpoint:
     problem = _verify(path)
     if problem:
-        raise CheckpointError(f"checkpoint {path} is damaged: {problem}")
-    meta = json.loads((path / META_FILE).read_text())
-    with np.load(path / STATE_FILE, allow_pickle=False) as data:
-        arrays = {k: data[k] for k in data.files}
-    best = {k[len("best_"):]: v for k, v in arrays.items() if k.startswith("best_obs")}
-    return Checkpoint(
-        iteration=int(meta["iteration"]), theta=arrays["theta"], stats=RunningStats.from_arrays(arrays),
-        best_theta=arrays["best_theta"], best_stats=RunningStats.from_arrays(best), best_eval=meta["best_eval"],
-        config=from_dict(meta["config"]), observation_names=list(meta["observation_names"]), path=path,
-    )
+        raise DamagedCheckpoint(path, problem)
+    # The sha256s match, but the content may still be wrong (written by hand, or by other code):
+    # every way it can be is a CheckpointError, so `latest` falls back to the previous checkpoint.
+    try:
+        meta = json.loads((path / META_FILE).read_text())
+        with np.load(path / STATE_FILE, allow_pickle=False) as data:
+            arrays = {k: data[k] for k in data.files}
+        names = [str(n) for n in meta["observation_names"]]
+        best = {k[len("best_"):]: v for k, v in arrays.items() if k.startswith("best_obs")}
+        for label, theta, stats in (("", arrays["theta"], arrays), ("best_", arrays["best_theta"], best)):
+            bad = stored_params_problem(theta, stats, len(names))
+            if bad:
+                raise DamagedCheckpoint(path, f"{label}{bad}")
+        iteration = int(meta["iteration"])
+        config = from_dict(meta["config"])
+        return Checkpoint(
+            iteration=iteration, theta=arrays["theta"], stats=RunningStats.from_arrays(arrays),
+            best_theta=arrays["best_theta"], best_stats=RunningStats.from_arrays(best), best_eval=meta["best_eval"],
+            config=config, observation_names=names, path=path,
+        )
+    except CheckpointError:
+        raise
+    except ConfigError as err:
+        raise DamagedCheckpoint(path, f"its config is invalid ({err})") from None
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, zipfile.BadZipFile, EOFError) as err:
+        raise DamagedCheckpoint(path, f"{type(err).__name__} {err}".strip()) from None
 
 
 def is_checkpoint(path: Path) -> bool:
@@ -147,10 +173,10 @@ def latest(run_dir: Path) -> Checkpoint:
     root = run_dir / DIRNAME
     candidates = sorted((p for p in root.glob("ckpt-*") if p.is_dir()), reverse=True) if root.exists() else []
     for path in candidates:
-        problem = _verify(path)
-        if problem is None:
+        try:
             return load_dir(path)
-        log.warning("skipping damaged checkpoint %s: %s", path, problem)
+        except DamagedCheckpoint as err:
+            log.warning("skipping damaged checkpoint %s: %s", path, err.problem)
     if candidates:
         raise CheckpointError(f"no intact checkpoint left in {root} ({len(candidates)} damaged)")
     raise CheckpointError(f"{run_dir} has no checkpoints to resume from")

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -16,6 +18,11 @@ from ars_dist.checkpoints import CheckpointError
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 KNOWN_CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
+# Env factories that ship with ars-dist: a run folder naming any other is someone's code (trust rule).
+BUILTIN_ENVS = ("default", "workers.toy_env:make")
+TRUST_HELP = "import the workers.env a run folder names even if it is not built in (only for folders you trust)"
+DRY_RUN_HELP = "check every input (config, paths, address) and print what would run; start and write nothing"
+EXIT_INTERRUPTED, EXIT_TERMINATED = 130, 143
 
 
 class BadInput(Exception):
@@ -38,7 +45,10 @@ def _parser() -> argparse.ArgumentParser:
     t.add_argument("--workers", type=int, help="rollout workers (default workers.count)")
     t.add_argument("--address", help="connect to this Ray cluster instead of starting a local one")
     t.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest intact checkpoint")
-    t.add_argument("--force", action="store_true", help="resume even if the config differs from the checkpoint's")
+    t.add_argument("--force", action="store_true",
+                   help="resume even if the config differs from the checkpoint's (the change is recorded in metrics)")
+    t.add_argument("--trust", action="store_true", help=TRUST_HELP)
+    t.add_argument("--dry-run", action="store_true", help=DRY_RUN_HELP)
 
     e = sub.add_parser("eval", help="evaluate controllers on held-out seeds")
     e.add_argument("target", type=Path, metavar="RUN_DIR|POLICY|CHECKPOINT|CONFIG")
@@ -57,6 +67,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--workers", type=int)
     e.add_argument("--address")
     e.add_argument("--json", type=Path, dest="json_out", metavar="FILE")
+    e.add_argument("--trust", action="store_true", help=TRUST_HELP)
+    e.add_argument("--dry-run", action="store_true", help=DRY_RUN_HELP)
 
     i = sub.add_parser("inspect", help="summary of a run or policy file")
     i.add_argument("target", type=Path, metavar="RUN_DIR|POLICY|CHECKPOINT")
@@ -69,11 +81,13 @@ def _parser() -> argparse.ArgumentParser:
     sw.add_argument("--out", type=Path, help="sweep directory (default runs/sweeps/<name>)")
     sw.add_argument("--workers", type=int)
     sw.add_argument("--address")
+    sw.add_argument("--dry-run", action="store_true", help=DRY_RUN_HELP)
 
     rp = sub.add_parser("report", help="figures and a markdown page for a run or a sweep, in DIR/report/")
     rp.add_argument("target", type=Path, metavar="RUN_DIR|SWEEP_DIR")
     rp.add_argument("--episodes", type=int, default=5, help="evaluation episodes when the run has no eval.json")
     rp.add_argument("--workers", type=int, default=2)
+    rp.add_argument("--trust", action="store_true", help=TRUST_HELP)
 
     b = sub.add_parser("bench", help="performance ratios, measured side by side (a few minutes)")
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
@@ -103,6 +117,67 @@ def _check_env_factory(config: config_mod.Config) -> None:
         raise BadInput(str(err)) from None
 
 
+def _check_trusted(config: config_mod.Config, source: Path, args: argparse.Namespace) -> None:
+    """A workers.env read from a run folder, policy or checkpoint is imported (= its code runs) only if
+    it ships with ars-dist, the user names it (`--set workers.env=…`) or passes --trust."""
+    env = config.workers.env
+    named = "workers.env" in config_mod.parse_overrides(getattr(args, "overrides", []))
+    if env in BUILTIN_ENVS or named or getattr(args, "trust", False):
+        return
+    raise BadInput(f"{source} names workers.env '{env}', which is not built into ars-dist and would run its code; "
+                   "pass --trust if you trust that folder (or --set workers.env=…)")
+
+
+_HELD_LOCKS: list[Any] = []
+
+
+def _lock(folder: Path, what: str) -> None:
+    """Become the only writer of `folder` until the command ends (see run_lock)."""
+    from ars_dist.run_lock import FolderBusy, FolderLock
+
+    try:
+        _HELD_LOCKS.append(FolderLock(folder).acquire())
+    except FolderBusy as err:
+        raise BadInput(str(err)) from None
+    except OSError as err:
+        raise BadInput(f"{what} {folder}: cannot write there ({err.strerror or err})") from None
+
+
+def _release_locks() -> None:
+    while _HELD_LOCKS:
+        _HELD_LOCKS.pop().release(discard_empty=True)
+
+
+def _writable_folder(folder: Path, what: str) -> None:
+    """Fail before anything starts when `folder` cannot become a directory we write."""
+    if folder.exists() and not folder.is_dir():
+        raise BadInput(f"{what} {folder} is a file, not a directory")
+    existing = next((p for p in [folder, *folder.parents] if p.exists()), Path("."))
+    if not existing.is_dir() or not os.access(existing, os.W_OK | os.X_OK):
+        raise BadInput(f"{what} {folder}: {existing} is not a writable directory")
+
+
+def _writable_file(path: Path, what: str) -> None:
+    if path.is_dir():
+        raise BadInput(f"{what} {path} is a directory, not a file")
+    if not path.parent.is_dir():
+        raise BadInput(f"{what}: directory {path.parent} does not exist")
+    if not os.access(path.parent, os.W_OK | os.X_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise BadInput(f"{what} {path}: not writable")
+
+
+def _check_address(address: str | None) -> None:
+    try:
+        ray_session.check(address)
+    except ray_session.ClusterUnreachable as err:
+        raise BadInput(str(err)) from None
+
+
+def _dry_run(what: dict[str, Any]) -> int:
+    print(json.dumps({"dry_run": True, **what}))
+    return EXIT_OK
+
+
 def _start_pool(config: config_mod.Config, workers: int | None, address: str | None):
     from ars_dist.pool import WorkerPool
 
@@ -120,49 +195,76 @@ def _eta(row: dict[str, Any], total: int) -> str:
 
 
 def _resume_target(args: argparse.Namespace):
-    """(config, run dir, state) to continue from the latest intact checkpoint; refuses a changed config."""
+    """(config, checkpoint, changes) to continue from the latest intact checkpoint. The config is the run's
+    own config.yaml (hand edits included) or --config; one that differs from the checkpoint's is refused
+    naming the first differing key, unless --force."""
     from ars_dist import checkpoints
-    from ars_dist.trainer import TrainState
 
-    run = run_files.RunDir.open(args.resume)
+    run_files.RunDir.open(args.resume)
     try:
         ckpt = checkpoints.latest(args.resume)
     except checkpoints.CheckpointError as err:
         raise BadInput(str(err)) from None
-    if args.config is not None:
-        config = config_mod.load(args.config, args.overrides)
-    else:
-        config = ckpt.config.replace(**config_mod.parse_overrides(args.overrides)) if args.overrides else ckpt.config
-    if config.sha256() != ckpt.config.sha256() and not args.force:
-        raise BadInput(
-            f"config differs from checkpoint {ckpt.path} (config_sha256 {config.sha256()[:12]} vs "
-            f"{ckpt.config.sha256()[:12]}); pass --force to resume with the new config")
-    return config, run, TrainState.from_checkpoint(ckpt), ckpt
+    source = args.config if args.config is not None else args.resume / run_files.CONFIG_FILE
+    try:
+        config = config_mod.load(source, args.overrides)
+    except config_mod.ConfigError as err:
+        raise BadInput(f"{source}: {err}" if str(source) not in str(err) else str(err)) from None
+    if args.config is None:
+        _check_trusted(config, source, args)
+    changes = config_mod.differences(ckpt.config, config)
+    if changes and not args.force:
+        key, old, new = changes[0]
+        more = f" and {len(changes) - 1} more" if len(changes) > 1 else ""
+        raise BadInput(f"{source} differs from checkpoint {ckpt.path.name} at {key} ({old!r} → {new!r}){more}; "
+                       "pass --force to resume with it (the change is recorded in metrics.jsonl)")
+    return config, ckpt, changes
 
 
 def cmd_train(args: argparse.Namespace) -> int:
+    from ars_dist.run_lock import is_only_lock
+
     _positive(args.workers, "--workers")
-    state = None
+    changes: list[tuple[str, Any, Any]] = []
     if args.resume is not None:
         if args.out is not None:
             raise BadInput("--out and --resume exclude each other (a resumed run stays in its directory)")
-        config, run, state, ckpt = _resume_target(args)
-        _check_env_factory(config)
         out = args.resume
+        run_files.RunDir.open(out)  # a run directory at all, before anything is created in it
+        if not args.dry_run:
+            _lock(out, "--resume")  # before reading: a second writer is refused, not interleaved
+        config, ckpt, changes = _resume_target(args)
     else:
         if args.config is None:
             raise BadInput("train needs a CONFIG (or --resume RUN_DIR)")
         config = config_mod.load(args.config, args.overrides)
-        _check_env_factory(config)
         out = args.out or run_files.default_run_dir(config)
-        if out.exists() and any(out.iterdir()):
+        _writable_folder(out, "--out")
+        if not is_only_lock(out):
+            raise BadInput(f"run directory {out} already exists and is not empty (choose another --out)")
+    _check_env_factory(config)
+    _check_address(args.address)
+    if args.dry_run:
+        return _dry_run({"command": "train", "out": str(out), "config_sha256": config.sha256(),
+                         "resume_from": ckpt.path.name if args.resume is not None else None})
+    if args.resume is None:
+        _lock(out, "--out")
+        if not is_only_lock(out):  # another run got there between the check and the lock
             raise BadInput(f"run directory {out} already exists and is not empty (choose another --out)")
     pool = _start_pool(config, args.workers, args.address)
-    from ars_dist.trainer import train
+    from ars_dist.trainer import TrainState, train
 
-    if state is None:
+    state = None
+    if args.resume is None:
         run = run_files.RunDir.create(out, config)
     else:
+        state = TrainState.from_checkpoint(ckpt)
+        dim = len(pool.observation_names_for(config))
+        if state.theta.shape[0] != dim:  # before anything in the run is rewritten
+            raise BadInput(f"checkpoint {ckpt.path} has θ of {state.theta.shape[0]} values but this config's env "
+                           f"observes {dim}")
+        run = run_files.RunDir.open(out)
+        run.remove_stale_temp_files()
         dropped = run.truncate_metrics(state.iteration)
         run.write_config(config)
         print(f"resuming {out} from {ckpt.path.name} (iteration {state.iteration}; "
@@ -183,7 +285,8 @@ def cmd_train(args: argparse.Namespace) -> int:
 
     print(f"training {config.name}: {total} iterations × {2 * config.ars.directions} rollouts on "
           f"{len(pool.actors)} workers → {out}", file=sys.stderr, flush=True)
-    state = train(config, pool, run, progress, state)
+    note = {"config_changed": {k: [old, new] for k, old, new in changes}} if changes else None
+    state = train(config, pool, run, progress, state, note=note)
     summary = {"run_dir": str(out), "iteration": state.iteration,
                "theta_sha256": run_files.theta_sha256(state.theta)}
     print(json.dumps(summary))
@@ -255,8 +358,11 @@ def cmd_eval(args: argparse.Namespace) -> int:
         config = snapshot.config
         if args.overrides:
             config = config.replace(**config_mod.parse_overrides(args.overrides))
+        _check_trusted(config, target, args)
         default_controllers = "ars,idm"
     controllers = [c.strip() for c in (args.controllers or default_controllers).split(",") if c.strip()]
+    if not controllers and not args.policies:
+        raise BadInput(f"--controllers '{args.controllers}' names no controller")
     if "ars" in controllers and snapshot is None:
         raise BadInput("--controllers ars needs a run directory or policy file, not a config")
     external = _load_external(args.policies, controllers)
@@ -265,11 +371,18 @@ def cmd_eval(args: argparse.Namespace) -> int:
     else:
         controllers += [label for label in external if label not in controllers]
     seeds = _eval_seeds(args, config)
-    if args.json_out is not None and not args.json_out.parent.exists():
-        raise BadInput(f"--json: directory {args.json_out.parent} does not exist")
+    if args.json_out is not None:
+        _writable_file(args.json_out, "--json")
     _check_env_factory(config)
+    _check_address(args.address)
+    if args.dry_run:
+        return _dry_run({"command": "eval", "controllers": controllers + [c for c in external if c not in controllers],
+                         "seeds": [seeds[0], seeds[-1]], "config_sha256": config.sha256()})
     pool = _start_pool(config, args.workers, args.address)
     expected = pool.observation_names_for(config)
+    if snapshot is not None and snapshot.theta.shape[0] != len(expected):
+        raise BadInput(f"{target}: θ has {snapshot.theta.shape[0]} values but this config's env observes "
+                       f"{len(expected)} (n = {config.scenario.platoon.hdvs} HDVs)")
     for label, spec in external.items():
         if list(spec.observation_names) != expected:
             raise BadInput(f"--policy {label}: the file's observation layout ({len(spec.observation_names)} values) "
@@ -281,7 +394,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     doc["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                            {"config": config.sha256()})
     if args.json_out is not None:
-        run_files.atomic_write_bytes(args.json_out, json.dumps(doc, indent=1).encode())
+        run_files.atomic_write_bytes(args.json_out, run_files.json_text(doc, indent=1).encode())
     print(evaluation.markdown_table(results))
     return EXIT_OK
 
@@ -293,6 +406,8 @@ def cmd_logs(args: argparse.Namespace) -> int:
         raise BadInput(f"{args.run_dir} holds no rollouts/*.mcap")
     if (args.episode is None) != (args.csv is None):
         raise BadInput("--episode and --csv go together")
+    if args.csv is not None:
+        _writable_file(args.csv, "--csv")
     if args.episode is None:
         for summary in rollout_log.summarise(args.run_dir):
             print(json.dumps(summary))
@@ -316,7 +431,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     for cell in sweep.cells:
         _check_env_factory(cell.config)
     out = args.out or Path("runs") / "sweeps" / sweep.name
+    _writable_folder(out, "--out")
+    if not sweep_mod.is_sweep_folder(out):
+        raise BadInput(f"--out {out} holds files that are not a sweep's (no cells/): choose another folder")
     done = sweep_mod.finished_cells(sweep, out)
+    _check_address(args.address)
+    if args.dry_run:
+        return _dry_run({"command": "sweep", "out": str(out), "cells": len(sweep.cells), "finished": done,
+                         "config_sha256": {c.cell_id: c.config.sha256() for c in sweep.cells}})
+    _lock(out, "--out")
+    done = sweep_mod.finished_cells(sweep, out)  # again, now that no other sweep can write here
     pool = _start_pool(sweep.base, args.workers, args.address)
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells ({done} already finished), {sweep.parallel} at a time on "
           f"{len(pool.actors)} workers → {out}", file=sys.stderr, flush=True)
@@ -327,7 +451,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     doc["note"] = ("wall_s is this invocation's: finished cells read back from an earlier run cost nothing; "
                    "cells gives each cell's own commit and wall time")
     doc["cells"] = sweep_mod.cell_provenance(results)
-    run_files.atomic_write_bytes(out / provenance.FILE, json.dumps(doc, indent=1).encode())
+    run_files.atomic_write_bytes(out / provenance.FILE, run_files.json_text(doc, indent=1).encode())
     print((out / "results.md").read_text())
     return EXIT_OK
 
@@ -341,10 +465,19 @@ def cmd_report(args: argparse.Namespace) -> int:
     target: Path = args.target
     is_sweep = (target / "results.json").exists() and (target / "cells").is_dir()
     if is_sweep:
-        first = json.loads((target / "results.json").read_text())["cells"][0]["cell"]
-        config = run_files.load_snapshot(target / "cells" / first / "run").config
+        try:
+            cells = [c["cell"] for c in json.loads((target / "results.json").read_text())["cells"]]
+        except (OSError, ValueError, KeyError, TypeError):
+            raise BadInput(f"{target / 'results.json'} is not a sweep's results file") from None
+        if not cells:
+            raise BadInput(f"{target / 'results.json'} lists no cells")
+        configs = [run_files.load_snapshot(target / "cells" / c / "run").config for c in cells]
     else:
-        config = run_files.load_snapshot(target).config  # a clear error for a path that is neither
+        configs = [run_files.load_snapshot(target).config]  # a clear error for a path that is neither
+    for c in configs:
+        _check_trusted(c, target, args)
+    config = configs[0]
+    _lock(target, "report")  # it writes target/report/
     ray_session.start(None, args.workers)
     pool = WorkerPool(config, args.workers)
     try:
@@ -362,15 +495,15 @@ def cmd_bench(args: argparse.Namespace) -> int:
     config = config_mod.load(args.config, args.overrides)
     if config.workers.env != "default":
         raise BadInput("bench measures the platoon env: workers.env must be 'default'")
-    if args.json_out is not None and not args.json_out.parent.exists():
-        raise BadInput(f"--json: directory {args.json_out.parent} does not exist")
+    if args.json_out is not None:
+        _writable_file(args.json_out, "--json")
     ray_session.start(None, 2)
     print("benchmarking (a few minutes)…", file=sys.stderr, flush=True)
     started = time.perf_counter()
     result = bench.run(config, episodes=args.episodes, growth=args.growth)
     result["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                               {"config": config.sha256()})
-    text = json.dumps(result, indent=1)
+    text = run_files.json_text(result, indent=1)
     if args.json_out is not None:
         run_files.atomic_write_bytes(args.json_out, text.encode())
     print(text)
@@ -384,6 +517,7 @@ def cmd_inspect(args: argparse.Namespace) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    previous_sigterm = ray_session.handle_sigterm()
     try:
         args = _parser().parse_args(argv)
         handler = {"train": cmd_train, "eval": cmd_eval, "inspect": cmd_inspect, "logs": cmd_logs,
@@ -393,9 +527,12 @@ def main(argv: list[str] | None = None) -> int:
     except (BadInput, config_mod.ConfigError, run_files.RunFileError, CheckpointError) as err:
         print(f"error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except ray_session.Terminated:
+        print("terminated (SIGTERM): checkpoints written so far are intact", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return EXIT_FAILURE
+        print("interrupted: checkpoints written so far are intact", file=sys.stderr)
+        return EXIT_INTERRUPTED
     except Exception as err:  # noqa: BLE001 — the CLI turns any failure into one line and exit 1
         from ars_dist.pool import TaskFailed
 
@@ -405,6 +542,8 @@ def main(argv: list[str] | None = None) -> int:
         return EXIT_FAILURE
     finally:
         ray_session.stop()
+        _release_locks()
+        signal.signal(signal.SIGTERM, previous_sigterm)
 
 
 if __name__ == "__main__":

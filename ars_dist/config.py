@@ -8,11 +8,14 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import re
 from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
+
+NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}$")
 
 
 class ConfigError(ValueError):
@@ -20,7 +23,17 @@ class ConfigError(ValueError):
 
 
 class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # Every float finite (inf/nan refused); bounds below are physical or practical limits, so an absurd
+    # value is a one-line error here instead of a NaN θ or a SUMO traceback later.
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+    @field_validator("*", mode="before")
+    @classmethod
+    def _no_bool_for_numbers(cls, value: Any, info: ValidationInfo) -> Any:
+        # YAML's true/false would otherwise pass as 1/0 for an int or float key
+        if isinstance(value, bool) and cls.model_fields[info.field_name].annotation is not bool:
+            raise ValueError(f"expected a number, got {str(value).lower()}")
+        return value
 
 
 class Turning(_Section):
@@ -37,7 +50,7 @@ class Turning(_Section):
 
 class Platoon(_Section):
     hdvs: int = Field(3, ge=1, le=7)
-    headway: float = Field(2.0, gt=0)
+    headway: float = Field(2.0, gt=0, le=60)
     # Insertion speed (the paper leaves it open): a number (m/s); 0 (SUMO's own default, which the
     # paper's set-up would have used) = a platoon starting from standstill, its kinetic energy paid for
     # inside the energy window; "max" = the highest safe speed ≤ V_max, as a platoon from upstream.
@@ -59,19 +72,19 @@ class Platoon(_Section):
 
 
 class Signal(_Section):
-    green: float = Field(30.0, gt=0)
-    yellow: float = Field(3.0, gt=0)
+    green: float = Field(30.0, gt=0, le=600)
+    yellow: float = Field(3.0, gt=0, le=60)
 
 
 class IDM(_Section):
     """Eq. 1–2 parameters of the human drivers (paper Table I)."""
 
-    accel: float = Field(3.0, gt=0)
-    decel: float = Field(2.8, gt=0)
-    tau: float = Field(1.0, gt=0)
-    min_gap: float = Field(2.0, ge=0)
-    delta: float = Field(4.0, gt=0)
-    emergency_decel: float = Field(4.5, gt=0)
+    accel: float = Field(3.0, gt=0, le=10)
+    decel: float = Field(2.8, gt=0, le=10)
+    tau: float = Field(1.0, gt=0, le=10)
+    min_gap: float = Field(2.0, ge=0, le=50)
+    delta: float = Field(4.0, gt=0, le=10)
+    emergency_decel: float = Field(4.5, gt=0, le=20)
     speed_dev: float = Field(0.0, ge=0, le=1)
 
 
@@ -79,19 +92,19 @@ class Vehicles(_Section):
     """Energy model preset (SUMO's `Energy/unknown` with brake recuperation) and vehicle size."""
 
     energy_preset: Literal["paper", "sumo-1.28"] = "paper"
-    length: float = Field(5.0, gt=0)
-    battery_capacity_wh: float = Field(35000.0, gt=0)
+    length: float = Field(5.0, gt=0, le=20)
+    battery_capacity_wh: float = Field(35000.0, gt=0, le=1e6)
     battery_initial_charge: float = Field(0.5, gt=0, lt=1)
 
 
 class Scenario(_Section):
-    lane_length: float = Field(500.0, gt=50)
-    speed_limit: float = Field(13.88, gt=0)
-    demand_veh_per_hour: float = Field(400.0, ge=0)
+    lane_length: float = Field(500.0, gt=50, le=10000)
+    speed_limit: float = Field(13.88, gt=0, le=70)
+    demand_veh_per_hour: float = Field(400.0, ge=0, le=3600)
     turning: Turning = Turning()
     preload: tuple[float, float] = (180.0, 220.0)
     platoon: Platoon = Platoon()
-    step_length: float = Field(0.1, gt=0, le=1)
+    step_length: float = Field(0.1, ge=0.001, le=1)
     signal: Signal = Signal()
     idm: IDM = IDM()
     vehicles: Vehicles = Vehicles()
@@ -99,22 +112,28 @@ class Scenario(_Section):
     @model_validator(mode="after")
     def _check(self) -> Scenario:
         lo, hi = self.preload
-        if lo < 0 or hi < lo:
-            raise ValueError("preload must be [low, high] with 0 ≤ low ≤ high")
+        if not 0 <= lo <= hi <= 7200:
+            raise ValueError("preload must be [low, high] with 0 ≤ low ≤ high ≤ 7200 s")
+        for key in ("green", "yellow"):
+            if getattr(self.signal, key) < self.step_length:
+                raise ValueError(f"signal.{key} must be ≥ step_length ({self.step_length} s)")
+        speed = self.platoon.depart_speed
+        if speed != "max" and speed > self.speed_limit:
+            raise ValueError(f"platoon.depart_speed {speed} exceeds speed_limit {self.speed_limit}")
         return self
 
 
 class Weights(_Section):
-    energy: float = Field(6.0, ge=0)
-    delay: float = Field(1.0, ge=0)
+    energy: float = Field(6.0, ge=0, le=1e6)
+    delay: float = Field(1.0, ge=0, le=1e6)
 
 
 class Chi(_Section):
     """Fill values when no leader is within range (eq. 9–11)."""
 
-    x: float = Field(500.0, gt=0)
-    v: float = Field(13.88)
-    a: float = Field(7.5)
+    x: float = Field(500.0, gt=0, le=1e5)
+    v: float = Field(13.88, ge=-1e3, le=1e3)
+    a: float = Field(7.5, ge=-1e3, le=1e3)
 
 
 class Mdp(_Section):
@@ -123,14 +142,14 @@ class Mdp(_Section):
     # −ω1·e_i(t) + ω2·Δx_i/V_max, whose sum telescopes to a constant distance term (energy-only).
     reward: Literal["episodic", "distributed", "distributed_distance"] = "episodic"
     weights: Weights = Weights()
-    decision_interval: float = Field(1.0, gt=0)
-    horizon: float = Field(600.0, gt=0)
-    a_min: float = Field(-4.5, lt=0)
-    a_max: float = Field(3.0, gt=0)
+    decision_interval: float = Field(1.0, gt=0, le=60)
+    horizon: float = Field(600.0, gt=0, le=36000)
+    a_min: float = Field(-4.5, ge=-20, lt=0)
+    a_max: float = Field(3.0, gt=0, le=20)
     chi: Chi = Chi()
     # Extra delay (s) charged to each platoon vehicle that has not crossed when the episode is cut
     # (horizon cap, collision, teleport).
-    incomplete_delay_penalty: float = Field(300.0, ge=0)
+    incomplete_delay_penalty: float = Field(300.0, ge=0, le=1e5)
     # Energy window (the paper counts e_i "when vehicle i enters the intersection"): energy is
     # integrated from the scheduled departure until the car is this far past the stop line (m).
     # 0 = at the stop line. With > 0 the episode also waits for every car to leave its window.
@@ -143,11 +162,11 @@ class Mdp(_Section):
 class Ars(_Section):
     """Algorithm 1. Paper symbols: K = directions, b = top_directions, α = step_size, ν = noise."""
 
-    iterations: int = Field(100, ge=0)
-    directions: int = Field(32, ge=1)
-    top_directions: int = Field(16, ge=1)
-    step_size: float = Field(0.02, gt=0)
-    noise: float = Field(0.2, gt=0)
+    iterations: int = Field(100, ge=0, le=1_000_000)
+    directions: int = Field(32, ge=1, le=10_000)
+    top_directions: int = Field(16, ge=1, le=10_000)
+    step_size: float = Field(0.02, gt=0, le=100)
+    noise: float = Field(0.2, gt=0, le=100)
 
     @model_validator(mode="after")
     def _check(self) -> Ars:
@@ -157,12 +176,12 @@ class Ars(_Section):
 
 
 class Workers(_Section):
-    count: int = Field(2, ge=1)
+    count: int = Field(2, ge=1, le=10_000)
     backend: Literal["libsumo", "traci"] = "libsumo"
     gui: bool = False  # with backend traci: watch the episodes in sumo-gui
     env: str = "default"
-    task_timeout: float = Field(300.0, gt=0)
-    max_task_attempts: int = Field(3, ge=1)
+    task_timeout: float = Field(300.0, gt=0, le=86_400)
+    max_task_attempts: int = Field(3, ge=1, le=100)
     # P > 0: every episode starts from one of P pre-load states (slot = seed mod P), kept in each
     # worker, instead of simulating its own pre-load. Faster; less diverse. Off by default.
     prewarmed_states: int = Field(0, ge=0, le=64)
@@ -179,7 +198,7 @@ class Workers(_Section):
 class Baselines(_Section):
     """Rule-based controllers evaluated next to ARS."""
 
-    glosa_min_speed: float = Field(4.0, gt=0)  # GLOSA never advises slower than this (m/s)
+    glosa_min_speed: float = Field(4.0, gt=0, le=70)  # GLOSA never advises slower than this (m/s)
 
 
 class Seeds(_Section):
@@ -216,20 +235,20 @@ class Seeds(_Section):
 
 
 class Eval(_Section):
-    every: int = Field(10, ge=0)
-    episodes: int = Field(8, ge=1)
+    every: int = Field(10, ge=0, le=1_000_000)
+    episodes: int = Field(8, ge=1, le=100_000)
     # First seed of the evaluations during training: a validation seed (they pick the best θ).
-    seeds_from: int = Field(100000, ge=0)
+    seeds_from: int = Field(100000, ge=0, lt=2**31)
 
 
 class Logging(_Section):
     mcap: Literal["none", "eval", "rollouts", "all"] = "rollouts"
-    every: int = Field(10, ge=1)
+    every: int = Field(10, ge=1, le=1_000_000)
 
 
 class Checkpoint(_Section):
-    every: int = Field(10, ge=1)
-    keep: int = Field(3, ge=1)
+    every: int = Field(10, ge=1, le=1_000_000)
+    keep: int = Field(3, ge=1, le=1000)
 
 
 class Config(_Section):
@@ -245,8 +264,21 @@ class Config(_Section):
     logging: Logging = Logging()
     checkpoint: Checkpoint = Checkpoint()
 
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, value: str) -> str:
+        # it becomes runs/<name>: no path separators, no "..", nothing hidden
+        if not NAME_PATTERN.match(value):
+            raise ValueError(f"must be a plain name (letters, digits, '_', '.', '+', '-'; at most 100; no path), "
+                             f"got {value!r}")
+        return value
+
     @model_validator(mode="after")
     def _check(self) -> Config:
+        if self.mdp.decision_interval < self.scenario.step_length:
+            raise ValueError(f"mdp.decision_interval must be ≥ scenario.step_length ({self.scenario.step_length} s)")
+        if self.baselines.glosa_min_speed > self.scenario.speed_limit:
+            raise ValueError("baselines.glosa_min_speed must be ≤ scenario.speed_limit")
         lo, hi = self.seeds.validation
         first, last = self.eval.seeds_from, self.eval.seeds_from + self.eval.episodes - 1
         if not (lo <= first and last <= hi):
@@ -297,7 +329,7 @@ def from_dict(data: dict[str, Any]) -> Config:
 def _parse_value(text: str) -> Any:
     try:
         return yaml.safe_load(text)
-    except yaml.YAMLError:
+    except (yaml.YAMLError, RecursionError):
         return text
 
 
@@ -325,19 +357,40 @@ def parse_overrides(pairs: list[str]) -> dict[str, Any]:
     return out
 
 
-def load(path: str | Path, overrides: list[str] | None = None) -> Config:
-    """Read, override and validate a YAML config file."""
+MAX_YAML_BYTES = 1024**2  # a config or sweep file is a few kB; a cap keeps a huge file from stalling us
+
+
+def read_yaml(path: str | Path, what: str = "config file") -> Any:
+    """A YAML file's data, every way it can be bad (unreadable, too big, not UTF-8, invalid, too deeply
+    nested) a one-line ConfigError naming the file."""
     path = Path(path)
     try:
-        text = path.read_text()
+        if path.is_dir():
+            raise ConfigError(f"cannot read {what} {path}: it is a directory")
+        with open(path, "rb") as fh:
+            raw = fh.read(MAX_YAML_BYTES + 1)
     except OSError as err:
-        raise ConfigError(f"cannot read config file {path}: {err.strerror}") from None
+        raise ConfigError(f"cannot read {what} {path}: {err.strerror}") from None
+    if len(raw) > MAX_YAML_BYTES:
+        raise ConfigError(f"{what} {path} is larger than {MAX_YAML_BYTES // 1024**2} MB")
     try:
-        data = yaml.safe_load(text)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ConfigError(f"{what} {path} is not UTF-8 text (byte {err.start})") from None
+    try:
+        return yaml.safe_load(text)
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f" (line {mark.line + 1})" if mark is not None else ""
         raise ConfigError(f"invalid YAML in {path}{where}") from None
+    except RecursionError:
+        raise ConfigError(f"invalid YAML in {path}: nested too deeply") from None
+
+
+def load(path: str | Path, overrides: list[str] | None = None) -> Config:
+    """Read, override and validate a YAML config file."""
+    path = Path(path)
+    data = read_yaml(path)
     if data is None:
         data = {}
     if not isinstance(data, dict):
@@ -349,3 +402,18 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Config:
 
 def dump_yaml(config: Config) -> str:
     return yaml.safe_dump(config.to_dict(), sort_keys=False)
+
+
+def differences(old: Config, new: Config) -> list[tuple[str, Any, Any]]:
+    """(dotted key, old value, new value) for every leaf that differs, in the config's key order."""
+    out: list[tuple[str, Any, Any]] = []
+
+    def walk(a: Any, b: Any, prefix: str) -> None:
+        if isinstance(a, dict) and isinstance(b, dict):
+            for key in list(a) + [k for k in b if k not in a]:
+                walk(a.get(key), b.get(key), f"{prefix}.{key}" if prefix else key)
+        elif a != b:
+            out.append((prefix, a, b))
+
+    walk(old.to_dict(), new.to_dict(), "")
+    return out

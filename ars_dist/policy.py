@@ -28,3 +28,23 @@ class LinearPolicy:
     def __call__(self, x: np.ndarray) -> float:
         a = float(self._scaled @ (np.asarray(x) - self.mean))
         return a if math.isfinite(a) else -math.inf
+
+
+def stored_params_problem(theta: np.ndarray, stats_arrays: dict[str, np.ndarray], dim: int) -> str | None:
+    """What is wrong with a θ and its statistics read from a file for a `dim`-value observation, or None.
+
+    A file can hold arrays of any shape or dtype; checked here so a bad one is refused when read, not
+    after a worker has failed on it three times."""
+    arrays = {"theta": theta, "obs_mean": stats_arrays.get("obs_mean"), "obs_m2": stats_arrays.get("obs_m2")}
+    for name, array in arrays.items():
+        if not isinstance(array, np.ndarray) or array.dtype.kind != "f" or array.shape != (dim,):
+            shape = getattr(array, "shape", None)
+            return f"{name} must be {dim} floats (one per observation), got shape {shape}"
+        if not np.all(np.isfinite(array)):
+            return f"{name} holds non-finite values"
+    count = stats_arrays.get("obs_count")
+    if not isinstance(count, np.ndarray) or count.shape != () or count.dtype.kind not in "iu" or int(count) < 0:
+        return "obs_count must be one non-negative integer"
+    if np.any(arrays["obs_m2"] < 0):
+        return "obs_m2 must be ≥ 0"
+    return None

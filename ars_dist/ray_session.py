@@ -3,12 +3,32 @@
 from __future__ import annotations
 
 import logging
+import os
+import signal
 import socket
+import threading
+from typing import Any
 
 log = logging.getLogger(__name__)
 
 LOCAL_OBJECT_STORE_BYTES = 256 * 1024**2
 PROBE_TIMEOUT_S = 5.0
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, handled like Ctrl-C: the same clean-up paths run (a KeyboardInterrupt subclass)."""
+
+
+def _raise_terminated(_signum: int, _frame: object) -> None:
+    raise Terminated()
+
+
+def handle_sigterm() -> Any:
+    """Turn SIGTERM into `Terminated` (returns the previous handler). Called again after `ray.init`,
+    whose C++ core installs its own handler (a stack dump, exit 15) over ours."""
+    if threading.current_thread() is not threading.main_thread():
+        return signal.getsignal(signal.SIGTERM)
+    return signal.signal(signal.SIGTERM, _raise_terminated)
 
 
 class ClusterUnreachable(ConnectionError):
@@ -24,8 +44,42 @@ def _probe(address: str) -> None:
     try:
         with socket.create_connection((host or "127.0.0.1", int(port)), timeout=PROBE_TIMEOUT_S):
             pass
-    except OSError as err:
-        raise ClusterUnreachable(f"--address {address}: no Ray cluster reachable ({err.strerror or err})") from None
+    except (OSError, OverflowError, ValueError) as err:
+        reason = getattr(err, "strerror", None) or err
+        raise ClusterUnreachable(f"--address {address}: no Ray cluster reachable ({reason})") from None
+
+
+def resolve(address: str) -> str:
+    """`auto` (and RAY_ADDRESS behind it) → the host:port Ray itself would pick, so it can be probed
+    first; a Ray client address (ray://…) or an explicit host:port is returned as given."""
+    if address != "auto":
+        return address
+    from ray._private import services  # Ray's own lookup: RAY_ADDRESS, then the latest local cluster
+
+    try:
+        resolved = services.canonicalize_bootstrap_address(address)
+    except (ConnectionError, ValueError, RuntimeError) as err:
+        first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise ClusterUnreachable(f"--address auto: no Ray cluster found ({first})") from None
+    if not resolved:
+        raise ClusterUnreachable("--address auto: no Ray cluster found (RAY_ADDRESS unset, no local cluster running)")
+    return resolved
+
+
+def check(address: str | None) -> None:
+    """Resolve and probe an address without connecting (for checks before anything is written)."""
+    if address is None:
+        return
+    resolved = resolve(address)
+    try:
+        _probe(resolved)
+    except ClusterUnreachable as err:
+        if resolved == address:
+            raise
+        env = os.environ.get("RAY_ADDRESS")
+        source = f"RAY_ADDRESS={env}" if env else "the latest local cluster"
+        raise ClusterUnreachable(f"--address {address} ({source} → {resolved}): "
+                                 f"{str(err).split(': ', 1)[1]}") from None
 
 
 def start(address: str | None, num_cpus: int) -> None:
@@ -39,11 +93,13 @@ def start(address: str | None, num_cpus: int) -> None:
             address="local", num_cpus=num_cpus, include_dashboard=False,
             object_store_memory=LOCAL_OBJECT_STORE_BYTES, log_to_driver=True,
         )
+        handle_sigterm()
         return
-    if address != "auto":
-        _probe(address)
+    check(address)
+    address = resolve(address)
     try:
         ray.init(address=address, log_to_driver=True)
+        handle_sigterm()
     except (ConnectionError, RuntimeError, ValueError) as err:
         first = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
         raise ClusterUnreachable(f"--address {address}: cannot connect to Ray ({first})") from None

@@ -164,8 +164,8 @@ def bench_growth_table(path: Path) -> str:
     return "\n".join(lines).rstrip()
 
 
-KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table, "idm_calibration": idm_calibration, "versus": versus,
-         "sweep": sweep_table}
+KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table,
+         "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:

@@ -4,14 +4,18 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import os
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from ars_dist.config import Config, dump_yaml, from_dict
+from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
+from ars_dist.policy import stored_params_problem
+from ars_dist.run_lock import is_only_lock
 from ars_dist.running_stats import RunningStats
 
 CONFIG_FILE = "config.yaml"
@@ -28,13 +32,33 @@ def theta_sha256(theta: np.ndarray) -> str:
     return hashlib.sha256(np.ascontiguousarray(theta, dtype="<f8").tobytes()).hexdigest()
 
 
+def _finite(obj: Any) -> Any:
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _finite(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_finite(v) for v in obj]
+    return obj
+
+
+def json_text(obj: Any, indent: int | None = None) -> str:
+    """Strict JSON (RFC 8259): a non-finite number becomes null instead of a NaN/Infinity token that
+    other readers reject."""
+    return json.dumps(_finite(obj), indent=indent, allow_nan=False)
+
+
 def atomic_write_bytes(path: Path, data: bytes) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "wb") as fh:
-        fh.write(data)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:  # a full disk or an interrupt: no half-written temp file left behind
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 @dataclass(frozen=True)
@@ -66,26 +90,39 @@ def save_policy(path: Path, snap: PolicySnapshot) -> None:
 
 
 def read_npz(path: Path) -> dict[str, np.ndarray]:
-    """Every array of an .npz file, never unpickling (raises OSError/ValueError on a bad file)."""
-    with np.load(path, allow_pickle=False) as data:
-        return {k: data[k] for k in data.files}
+    """Every array of an .npz file, never unpickling; any bad file is a RunFileError naming it."""
+    if path.is_file() and not zipfile.is_zipfile(path):
+        raise RunFileError(f"{path} is not an .npz file (no zip archive)")
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            return {k: data[k] for k in data.files}
+    except ValueError as err:
+        if "allow_pickle" in str(err):
+            raise RunFileError(f"{path} contains pickled (object) data, which is never loaded") from None
+        raise RunFileError(f"cannot read {path}: {err}") from None
+    except (OSError, zipfile.BadZipFile, EOFError, KeyError) as err:
+        raise RunFileError(f"cannot read {path}: {type(err).__name__} {err}".strip()) from None
 
 
 def load_policy(path: Path) -> PolicySnapshot:
+    arrays = read_npz(path)
     try:
-        arrays = read_npz(path)
-    except (OSError, ValueError) as err:
-        raise RunFileError(f"cannot read policy file {path}: {err}") from None
-    try:
+        names = [str(x) for x in arrays["observation_names"]]
+        bad = stored_params_problem(arrays["theta"], arrays, len(names))
+        if bad:
+            raise RunFileError(f"policy file {path} is damaged: {bad}")
         return PolicySnapshot(
             theta=arrays["theta"], stats=RunningStats.from_arrays(arrays), iteration=int(arrays["iteration"]),
-            config=from_dict(json.loads(str(arrays["config_json"]))),
-            observation_names=[str(x) for x in arrays["observation_names"]],
+            config=from_dict(json.loads(str(arrays["config_json"]))), observation_names=names,
         )
     except KeyError as err:
         if "format" in arrays:  # an MLP policy file of another library (ars_dist.mlp_policy)
             raise RunFileError(f"{path} is an MLP policy file: evaluate it with --policy LABEL={path}") from None
         raise RunFileError(f"{path} is not an ars-dist policy file (missing {err})") from None
+    except ConfigError as err:
+        raise RunFileError(f"policy file {path}: its config is invalid ({err})") from None
+    except (ValueError, TypeError) as err:
+        raise RunFileError(f"policy file {path} is damaged: {err}") from None
 
 
 def load_snapshot(target: Path) -> PolicySnapshot:
@@ -124,7 +161,7 @@ class RunDir:
 
     @classmethod
     def create(cls, path: Path, config: Config) -> RunDir:
-        if path.exists() and any(path.iterdir()):
+        if not is_only_lock(path):
             raise RunFileError(f"run directory {path} already exists and is not empty (choose another --out)")
         path.mkdir(parents=True, exist_ok=True)
         run = cls(path)
@@ -136,6 +173,13 @@ class RunDir:
         if not (path / CONFIG_FILE).exists():
             raise RunFileError(f"{path} is not a run directory (no {CONFIG_FILE})")
         return cls(path)
+
+    def remove_stale_temp_files(self) -> int:
+        """Temp files a killed writer left (`.NAME.tmp`); only called while holding the folder's lock."""
+        stale = [p for p in self.path.glob(".*.tmp") if p.is_file()]
+        for p in stale:
+            p.unlink(missing_ok=True)
+        return len(stale)
 
     def write_config(self, config: Config) -> None:
         atomic_write_bytes(self.path / CONFIG_FILE, dump_yaml(config).encode())
@@ -161,7 +205,7 @@ class RunDir:
 
     def append_metrics(self, row: dict[str, Any]) -> None:
         with open(self.path / METRICS_FILE, "a") as fh:
-            fh.write(json.dumps(row) + "\n")
+            fh.write(json_text(row) + "\n")
             fh.flush()
             os.fsync(fh.fileno())
 
@@ -173,7 +217,7 @@ def default_run_dir(config: Config, root: Path = Path("runs")) -> Path:
     """runs/<name>, or runs/<name>-2, -3 … when taken."""
     candidate = root / config.name
     n = 2
-    while candidate.exists() and any(candidate.iterdir()):
+    while not is_only_lock(candidate):
         candidate = root / f"{config.name}-{n}"
         n += 1
     return candidate

@@ -18,19 +18,20 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
 
 import numpy as np
 import yaml
+from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
+from pydantic import Field as PydanticField
 
 from ars_dist import evaluation, provenance
-from ars_dist.config import Config, ConfigError, load
+from ars_dist.config import NAME_PATTERN, Config, ConfigError, load, read_yaml
 from ars_dist.pool import WorkerPool
-from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes
+from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes, json_text
 from ars_dist.trainer import train
 
 log = logging.getLogger(__name__)
-SWEEP_KEYS = {"name", "base", "set", "grid", "controllers", "parallel", "split"}
 SPLITS = ("test", "validation")
 
 
@@ -76,27 +77,51 @@ def _grid_overrides(items: list[str], grid: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+class SweepFile(BaseModel):
+    """The sweep file's contract (validated like a run config: unknown keys and bad values name the key)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+    name: str | None = None
+    base: str
+    set: dict[str, Any] = {}
+    grid: dict[str, Annotated[list[Any], PydanticField(min_length=1)]] = {}
+    controllers: Annotated[list[Literal["ars", "idm", "glosa", "sumo_idm"]], PydanticField(min_length=1)] = [
+        "ars", "idm", "glosa"]
+    parallel: int = PydanticField(2, ge=1, le=1000)
+    split: Literal["test", "validation"] = "test"
+
+    @field_validator("name")
+    @classmethod
+    def _plain_name(cls, value: str | None) -> str | None:
+        if value is not None and not NAME_PATTERN.match(value):
+            raise ValueError(f"must be a plain name (letters, digits, '_', '.', '+', '-'; no path), got {value!r}")
+        return value
+
+
+def _sweep_error(path: Path, err: ValidationError) -> str:
+    first = err.errors()[0]
+    key = ".".join(str(p) for p in first["loc"])
+    if first["type"] == "extra_forbidden":
+        return f"unknown sweep key '{key}' in {path}"
+    if first["type"] == "missing":
+        return f"{path}: sweep key '{key}' is missing"
+    msg = first["msg"].removeprefix("Value error, ")
+    return f"{path}: sweep key '{key}': {msg}"
+
+
 def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] | None = None) -> Sweep:
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as err:
-        raise ConfigError(f"cannot read sweep file {path}: {err.strerror}") from None
-    except yaml.YAMLError:
-        raise ConfigError(f"invalid YAML in {path}") from None
+    data = read_yaml(path, "sweep file")
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: a sweep must be a YAML mapping")
-    unknown = set(data) - SWEEP_KEYS
-    if unknown:
-        raise ConfigError(f"unknown sweep key '{sorted(unknown)[0]}' in {path}")
-    if "base" not in data:
-        raise ConfigError(f"{path}: sweep key 'base' (the config file) is missing")
-    base_path = (path.parent / data["base"]).resolve()
-    common = [f"{k}={json.dumps(v)}" for k, v in (data.get("set") or {}).items()] + list(overrides or [])
+    try:
+        spec = SweepFile.model_validate(data)
+    except ValidationError as err:
+        raise ConfigError(_sweep_error(path, err)) from None
+    base_path = (path.parent / spec.base).resolve()
+    common = [f"{k}={json.dumps(v)}" for k, v in spec.set.items()] + list(overrides or [])
     base = load(base_path, common)
-    axes = data.get("grid") or {}
-    if not isinstance(axes, dict) or not all(isinstance(v, list) and v for v in axes.values()):
-        raise ConfigError(f"{path}: sweep key 'grid' must map dotted config keys to non-empty lists")
-    axes = _grid_overrides(list(grid or []), axes)
+    axes = _grid_overrides(list(grid or []), dict(spec.grid))
     cells = []
     for combo in itertools.product(*axes.values()):
         values = dict(zip(axes.keys(), combo, strict=True))
@@ -105,14 +130,7 @@ def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] |
         except ConfigError as err:
             raise ConfigError(f"{path}: grid cell {values}: {err}") from None
         cells.append(Cell(_cell_id(values), values, config))
-    controllers = list(data.get("controllers") or ["ars", "idm", "glosa"])
-    parallel = int(data.get("parallel", 2))
-    if parallel < 1:
-        raise ConfigError(f"{path}: sweep key 'parallel' must be ≥ 1")
-    split = data.get("split", "test")
-    if split not in SPLITS:
-        raise ConfigError(f"{path}: sweep key 'split' must be one of {', '.join(SPLITS)}, got {split!r}")
-    return Sweep(data.get("name", path.stem), base, cells, controllers, parallel, split)
+    return Sweep(spec.name or path.stem, base, cells, list(spec.controllers), spec.parallel, spec.split)
 
 
 def _baseline_key(config: Config) -> str:
@@ -166,8 +184,19 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
               # per cell: a sweep resumed at a later commit keeps what made each cell
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}
-    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    atomic_write_bytes(result_path, json_text(result, indent=1).encode())
     return result
+
+
+SWEEP_FILES = {"cells", "results.json", "results.csv", "results.md", "provenance.json", "report", ".lock"}
+
+
+def is_sweep_folder(out: Path) -> bool:
+    """A folder a sweep may write: missing, empty, or one a sweep wrote (its cells/ and tables only)."""
+    if not out.exists():
+        return True
+    names = {p.name for p in out.iterdir() if not (p.name.startswith(".") and p.name.endswith(".tmp"))} - {".lock"}
+    return not names or ("cells" in names and names <= SWEEP_FILES)
 
 
 def finished_cells(sweep: Sweep, out: Path) -> int:
@@ -300,8 +329,8 @@ def paired_vs(members: list[dict[str, Any]], a: str, b: str) -> dict[str, float 
 
 def write_tables(sweep: Sweep, results: list[dict[str, Any]], out: Path) -> list[dict[str, Any]]:
     rows = table_rows(sweep, results)
-    atomic_write_bytes(out / "results.json", json.dumps({"sweep": sweep.name, "rows": rows, "cells": results},
-                                                        indent=1).encode())
+    atomic_write_bytes(out / "results.json", json_text({"sweep": sweep.name, "rows": rows, "cells": results},
+                                                       indent=1).encode())
     columns = list(dict.fromkeys(k for row in rows for k in row))
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=columns)

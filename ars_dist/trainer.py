@@ -99,6 +99,10 @@ def run_iteration(
     return nxt, row, results
 
 
+class TrainingDiverged(RuntimeError):
+    """The update produced a non-finite θ (e.g. a step size far too large for the returns' scale)."""
+
+
 def _log_pairs(log: rollout_log.RolloutLog, iteration: int, results: list[dict[str, Any]]) -> None:
     for r in results:
         k = r["k"]
@@ -146,13 +150,20 @@ class _Session:
     first: int
     started: float
     names: list[str]
+    note: dict[str, Any] | None = None
 
     def step(self, state: TrainState) -> TrainState:
         config, run, log = self.config, self.run, self.log
         names = self.names
         total = config.ars.iterations
         t0 = time.perf_counter()
+        previous = state
         state, row, results = run_iteration(self.pool, config, state)
+        if not np.all(np.isfinite(state.theta)):
+            # stop before anything is written: policy.npz and the checkpoints keep the last finite θ
+            raise TrainingDiverged(
+                f"θ became non-finite at iteration {state.iteration} (ars.step_size {config.ars.step_size}, "
+                f"ars.noise {config.ars.noise}); {run.path / 'policy.npz'} keeps iteration {previous.iteration}'s θ")
         if log is not None:
             _log_pairs(log, state.iteration, results)
         row.update(eval_return=None, eval_energy_per_vehicle_wh=None, eval_delay_per_vehicle_s=None)
@@ -163,6 +174,9 @@ class _Session:
         row["wall_s"] = time.perf_counter() - t0
         row["elapsed_s"] = time.perf_counter() - self.started
         row["iterations_this_session"] = state.iteration - self.first
+        if self.note:
+            row.update(self.note)
+            self.note = None
         # metrics before the checkpoint: every checkpointed iteration has its row, and a resume drops
         # the rows past its checkpoint
         run.append_metrics(row)
@@ -184,8 +198,10 @@ def train(
     run: RunDir,
     on_iteration: Callable[[dict[str, Any]], None] | None = None,
     state: TrainState | None = None,
+    note: dict[str, Any] | None = None,
 ) -> TrainState:
-    """Iterate from `state` (fresh when None) up to `ars.iterations`."""
+    """Iterate from `state` (fresh when None) up to `ars.iterations`; `note` goes into the first metrics
+    row of this session (e.g. the config changes a forced resume made)."""
     names = pool.observation_names_for(config)
     if state is None:
         state = TrainState.initial(len(names))
@@ -196,7 +212,7 @@ def train(
     log = None
     if config.logging.mcap != "none" and state.iteration < config.ars.iterations:
         log = rollout_log.RolloutLog(run.path / "rollouts", config, first_iteration=state.iteration)
-    session = _Session(pool, config, run, log, on_iteration, state.iteration, time.perf_counter(), names)
+    session = _Session(pool, config, run, log, on_iteration, state.iteration, time.perf_counter(), names, note)
     try:
         while state.iteration < config.ars.iterations:
             state = session.step(state)

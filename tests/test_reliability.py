@@ -177,10 +177,11 @@ from pathlib import Path
 from ars_dist import checkpoints
 from ars_dist.config import Config
 from ars_dist.running_stats import RunningStats
-stats = RunningStats.from_batch(np.ones((4, 3)))
+dim = 1_000_000  # big, so that a kill lands mid-write
+stats = RunningStats(4, np.zeros(dim), np.ones(dim))
 for i in range(1, 100000):
-    theta = np.full(2_000_000, float(i))
-    ckpt = checkpoints.Checkpoint(i, theta, stats, theta, stats, None, Config(), ["a"] * 3)
+    theta = np.full(dim, float(i))
+    ckpt = checkpoints.Checkpoint(i, theta, stats, theta, stats, None, Config(), ["a"] * dim)
     checkpoints.save(Path(sys.argv[1]), ckpt, keep=2)
     print(i, flush=True)
 """
@@ -206,7 +207,8 @@ def test_resume_refuses_a_changed_config_unless_forced(tmp_path: Path) -> None:
     checkpoints.save(run, _ckpt(2, dim=16), keep=3)
     proc = run_cli("train", str(CONFIGS / "quickstart.yaml"), "--resume", str(run), timeout=60)
     assert proc.returncode == 2
-    assert proc.stderr.startswith("error: config differs from checkpoint ") and "--force" in proc.stderr
+    assert proc.stderr.startswith(f"error: {CONFIGS / 'quickstart.yaml'} differs from checkpoint ckpt-000002 at ")
+    assert "--force" in proc.stderr and proc.stderr.count("\n") == 1
     empty = tmp_path / "empty"
     RunDir.create(empty, Config())
     proc = run_cli("train", "--resume", str(empty), timeout=60)
