@@ -518,15 +518,18 @@ def cmd_inspect(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     previous_sigterm = ray_session.handle_sigterm()
+    code = EXIT_FAILURE
     try:
         args = _parser().parse_args(argv)
         handler = {"train": cmd_train, "eval": cmd_eval, "inspect": cmd_inspect, "logs": cmd_logs,
                    "bench": cmd_bench, "sweep": cmd_sweep,
                    "report": cmd_report}[args.command]
-        return handler(args)
+        code = handler(args)
+        return code
     except (BadInput, config_mod.ConfigError, run_files.RunFileError, CheckpointError) as err:
         print(f"error: {err}", file=sys.stderr)
-        return EXIT_BAD_INPUT
+        code = EXIT_BAD_INPUT
+        return code
     except ray_session.Terminated:
         print("terminated (SIGTERM): checkpoints written so far are intact", file=sys.stderr)
         return EXIT_TERMINATED
@@ -541,7 +544,7 @@ def main(argv: list[str] | None = None) -> int:
         logging.getLogger(__name__).debug("failure", exc_info=True)
         return EXIT_FAILURE
     finally:
-        ray_session.stop()
+        ray_session.stop(keep_logs=code not in (EXIT_OK, EXIT_BAD_INPUT))
         _release_locks()
         signal.signal(signal.SIGTERM, previous_sigterm)
 

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import signal
 import socket
 import threading
+from pathlib import Path
 from typing import Any
 
 log = logging.getLogger(__name__)
@@ -94,6 +96,8 @@ def start(address: str | None, num_cpus: int) -> None:
             object_store_memory=LOCAL_OBJECT_STORE_BYTES, log_to_driver=True,
         )
         handle_sigterm()
+        global _local_session_dir
+        _local_session_dir = _session_dir()
         return
     check(address)
     address = resolve(address)
@@ -105,8 +109,30 @@ def start(address: str | None, num_cpus: int) -> None:
         raise ClusterUnreachable(f"--address {address}: cannot connect to Ray ({first})") from None
 
 
-def stop() -> None:
+_local_session_dir: Path | None = None
+
+
+def _session_dir() -> Path | None:
+    try:
+        from ray._private import worker  # the session folder of the node this driver started
+
+        return Path(worker._global_node.get_session_dir_path())
+    except (ImportError, AttributeError):
+        return None
+
+
+def stop(keep_logs: bool = False) -> None:
+    """Shut Ray down; the session folder of a local Ray we started (its logs, sockets) is removed
+    unless `keep_logs` (a failed command's logs are worth reading)."""
     import ray
 
+    global _local_session_dir
     if ray.is_initialized():
         ray.shutdown()
+    session, _local_session_dir = _local_session_dir, None
+    if session is None or keep_logs or not session.name.startswith("session_"):
+        return
+    shutil.rmtree(session, ignore_errors=True)
+    latest = session.parent / "session_latest"
+    if latest.is_symlink() and Path(os.readlink(latest)).name == session.name:
+        latest.unlink(missing_ok=True)

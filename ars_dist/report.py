@@ -39,8 +39,18 @@ def _plt():
 
 
 def _rows(run_dir: Path) -> list[dict[str, Any]]:
+    """The metrics rows of a run; a line that is not one (cut by a crash, or garbage) is skipped."""
     path = run_dir / METRICS_FILE
-    return [json.loads(line) for line in path.read_text().splitlines()] if path.exists() else []
+    rows = []
+    for line in (path.read_bytes().decode("utf-8", errors="replace").splitlines() if path.exists() else []):
+        try:
+            row = json.loads(line)
+        except ValueError:
+            continue
+        if isinstance(row, dict) and isinstance(row.get("iteration"), int) and \
+                isinstance(row.get("reward_mean"), int | float):
+            rows.append(row)
+    return rows
 
 
 def training_curves(runs: dict[str, list[Path]], path: Path) -> None:

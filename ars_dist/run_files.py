@@ -190,13 +190,14 @@ class RunDir:
         if not path.exists():
             return 0
         kept, dropped = [], 0
-        for line in path.read_text().splitlines():
+        for line in path.read_bytes().decode("utf-8", errors="replace").splitlines():
             try:
                 row = json.loads(line)
-            except ValueError:  # a line cut by a crash
+            except ValueError:  # a line cut by a crash, or garbage
                 dropped += 1
                 continue
-            if row.get("iteration", 0) <= iteration:
+            number = row.get("iteration") if isinstance(row, dict) else None
+            if isinstance(number, int) and not isinstance(number, bool) and number <= iteration:
                 kept.append(line)
             else:
                 dropped += 1

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 from workers.platoon_env import PlatoonEnv
+from workers.toy_env import ToyLinearEnv
 
 
 def fault_dir(name: str) -> Path:
@@ -33,3 +34,15 @@ class HangOnceEnv(PlatoonEnv):
 
 def hang_once(config) -> HangOnceEnv:
     return HangOnceEnv(config)
+
+
+class NanWhenFarEnv(ToyLinearEnv):
+    """The toy env, but a reward of NaN once the policy's action leaves [-5, 5] (a blown-up θ)."""
+
+    def step(self, action: float):
+        obs, reward, done, info = super().step(action)
+        return obs, (float("nan") if abs(action) > 5 else reward), done, info
+
+
+def nan_when_far(config) -> NanWhenFarEnv:
+    return NanWhenFarEnv(config)

@@ -1,0 +1,96 @@
+"""Property test of the config and command-line surface (issue 17): random values for every config key
+and random argument lists end in exit 0 or 2 — never a traceback or exit 1 — with exactly one
+`error:` line on exit 2 and nothing written. `--dry-run` stops each command after all its checks, so
+thousands of cases run in-process in seconds, without Ray or SUMO."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ars_dist import cli
+from ars_dist.config import Config
+from tests.helpers import CONFIGS
+
+QUICKSTART = str(CONFIGS / "quickstart.yaml")
+SWEEP = str(CONFIGS / "sweeps" / "seeds.yaml")
+
+
+def _leaves(data: dict, prefix: str = "") -> list[str]:
+    out = []
+    for key, value in data.items():
+        path = f"{prefix}{key}"
+        out += _leaves(value, path + ".") if isinstance(value, dict) else [path]
+    return out
+
+
+KEYS = _leaves(Config().to_dict())
+# Values as a user could type them after `--set KEY=`: numbers of every size, non-finite tokens, YAML
+# specials, strings, lists. workers.env only from a fixed set: a random module name would be imported.
+VALUES = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.integers(min_value=-(2**70), max_value=2**70).map(str),
+    st.sampled_from([".inf", "-.inf", ".nan", "nan", "inf", "1e308", "-1e-300", "true", "false", "null", "~", "",
+                     "[]", "{}", "[1]", "[nan, nan]", "[0, 1e9]", "[5, 2]", "max", "'max'", "0", "-0", "1e-9",
+                     "[[[[1]]]]", "{a: 1}", "!!python/object:os.system", "&a [*a]", "\x00", "é", "../x"]),
+    st.text(max_size=12),
+    st.lists(st.floats(allow_nan=True), max_size=3).map(json.dumps),
+)
+ENVS = st.sampled_from(["default", "workers.toy_env:make", "no_such_module_xyz:make", "nocolon",
+                        "workers.toy_env:NOPE", ""])
+
+
+def _run(argv: list[str]) -> tuple[int, str, list[str]]:
+    """main(argv) in a fresh temporary working directory: (exit code, stderr, files left there)."""
+    cwd = os.getcwd()
+    with tempfile.TemporaryDirectory() as tmp:
+        os.chdir(tmp)
+        err, out = io.StringIO(), io.StringIO()
+        try:
+            with contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+                code = cli.main(argv)
+        finally:
+            os.chdir(cwd)
+        left = sorted(str(p.relative_to(tmp)) for p in Path(tmp).rglob("*"))
+    return code, err.getvalue(), left
+
+
+def _check(argv: list[str]) -> None:
+    code, err, left = _run(argv)
+    assert code in (0, 2), (argv, code, err)
+    assert "Traceback" not in err, (argv, err)
+    if code == 2:
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error: "), (argv, err)
+    assert left == [], (argv, left)  # a dry run or a refusal writes nothing
+
+
+@settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(key=st.sampled_from(KEYS), value=VALUES, env=ENVS)
+def test_any_value_for_any_config_key_is_exit_0_or_2(key: str, value: str, env: str) -> None:
+    _check(["train", QUICKSTART, "--set", f"{key}={value}", "--set", f"workers.env={env}", "--dry-run",
+            "--out", "out"])
+
+
+TOKENS = st.sampled_from([
+    "--set", "ars.iterations=3", "seed=1", "name=x", "=", "a=b", "--out", "o", "--workers", "0", "-1", "2", "x",
+    "--episodes", "--seeds", "1:2", "5:1", "0:99999999999", "a:b", "250000:250010", "--split", "test", "train",
+    "--controllers", ",", "ars", "idm,glosa", "nope", "--policy", "p=missing.npz", "--allow-train-seeds",
+    "--grid", "seed=[0]", "seed=[]", "seed=1", "--resume", "missing_run", "--force", "--trust", "--json",
+    "/proc/x/y.json", "--config", QUICKSTART, "missing.yaml", "--address", "127.0.0.1:1", "--help-me", "",
+])
+
+
+@settings(max_examples=600, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(command=st.sampled_from([["train", QUICKSTART], ["train"], ["eval", QUICKSTART], ["sweep", SWEEP],
+                                ["eval", "missing_run"], ["sweep", "missing.yaml"]]),
+       extra=st.lists(TOKENS, max_size=6))
+def test_any_argument_list_is_exit_0_or_2(command: list[str], extra: list[str]) -> None:
+    _check([*command, *extra, "--dry-run"])

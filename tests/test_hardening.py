@@ -1,0 +1,266 @@
+"""Hostile input (issue 17): every bad input is exit 2 with one line and nothing written; one writer
+per folder; fail-fast addresses; a run folder's code is not imported unless trusted; SIGTERM is clean.
+
+The runs here use the toy env (`workers.toy_env:make`) through the real CLI and a real local Ray: the
+properties are the driver's, not the platoon scenario's, and a toy iteration takes milliseconds."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from ars_dist import checkpoints
+from tests.helpers import CONFIGS, REPO, run_cli
+
+QUICKSTART = str(CONFIGS / "quickstart.yaml")
+TOY = {"name": "toy", "workers": {"env": "workers.toy_env:make", "count": 2},
+       "ars": {"iterations": 4, "directions": 4, "top_directions": 2, "step_size": 0.02, "noise": 0.2},
+       "eval": {"every": 0, "episodes": 1}, "logging": {"mcap": "none"}, "checkpoint": {"every": 1, "keep": 3}}
+
+
+def _toy_config(tmp_path: Path, **ars) -> Path:
+    data = json.loads(json.dumps(TOY))
+    data["ars"].update(ars)
+    path = tmp_path / "toy.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def _cli(*args: str, cwd: Path, timeout: float = 300, **env: str) -> subprocess.CompletedProcess:
+    environ = {**os.environ, "PYTHONPATH": str(REPO), **env}
+    return subprocess.run([sys.executable, "-m", "ars_dist.cli", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=timeout, env=environ)
+
+
+def _one_error_line(proc: subprocess.CompletedProcess) -> str:
+    """The single `error: …` line of a refused command (Ray's own INFO lines aside)."""
+    lines = [ln for ln in proc.stderr.splitlines() if " INFO " not in ln]
+    assert proc.returncode == 2, proc.stderr
+    assert len(lines) == 1 and lines[0].startswith("error: "), proc.stderr
+    return lines[0]
+
+
+@pytest.fixture(scope="module")
+def trained_run(tmp_path_factory) -> Path:
+    """A finished 4-iteration toy run (checkpoints 2–4 kept), copied by the tests that damage it."""
+    root = tmp_path_factory.mktemp("hardening")
+    proc = _cli("train", str(_toy_config(root)), "--out", "run", cwd=root)
+    assert proc.returncode == 0, proc.stderr
+    return root / "run"
+
+
+def _copy(run: Path, dest: Path) -> Path:
+    import shutil
+
+    shutil.copytree(run, dest)
+    return dest
+
+
+# --- bad values and files: exit 2, one line, nothing written -------------------------------------------
+
+BIG_YAML = "a: [" + "1, " * 400_000 + "1]\n"
+CASES = [
+    (["train", QUICKSTART, "--set", "ars.step_size=inf"], "ars.step_size: Input should be a finite number"),
+    (["train", QUICKSTART, "--set", "scenario.preload=[nan,nan]"], "scenario.preload.0: Input should be a finite"),
+    (["train", QUICKSTART, "--set", "scenario.lane_length=1e308"], "scenario.lane_length: Input should be less"),
+    (["train", QUICKSTART, "--set", "scenario.signal.yellow=1e-300"], "signal.yellow must be ≥ step_length"),
+    (["train", QUICKSTART, "--set", "seed=true"], "seed: expected a number, got true"),
+    (["train", QUICKSTART, "--set", "name=/abs/path"], "name: must be a plain name"),
+    (["train", QUICKSTART, "--set", "name=../../x"], "name: must be a plain name"),
+    (["train", "binary.yaml"], "config file binary.yaml is not UTF-8 text"),
+    (["train", "deep.yaml"], "invalid YAML in deep.yaml: nested too deeply"),
+    (["train", "big.yaml"], "config file big.yaml is larger than 1 MB"),
+    (["eval", QUICKSTART, "--seeds", "0:99999999999"], "at most 100000 episodes"),
+    (["eval", QUICKSTART, "--controllers", ","], "names no controller"),
+    (["train", QUICKSTART, "--out", "a_file"], "--out a_file is a file, not a directory"),
+    (["sweep", "parallel.yaml"], "sweep key 'parallel': Input should be a valid integer"),
+    (["sweep", "set.yaml"], "sweep key 'set': Input should be a valid dictionary"),
+    (["sweep", "controllers.yaml"], "sweep key 'controllers.0': Input should be 'ars'"),
+    (["sweep", "sweepname.yaml"], "sweep key 'name': must be a plain name"),
+    (["inspect", QUICKSTART], "is not an .npz file"),
+    (["eval", QUICKSTART, "--address", "auto"], "--address auto (RAY_ADDRESS=127.0.0.1:1"),
+]
+
+
+@pytest.mark.parametrize(("args", "message"), CASES, ids=[" ".join(a[:1] + a[2:])[:60] for a, _m in CASES])
+def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path: Path, args: list[str], message: str) -> None:
+    (tmp_path / "binary.yaml").write_bytes(b"name: \xff\xfe\x00\x01")
+    (tmp_path / "deep.yaml").write_text("a: " + "[" * 5000 + "]" * 5000)
+    (tmp_path / "big.yaml").write_text(BIG_YAML)
+    (tmp_path / "a_file").write_text("")
+    for name, body in {"parallel": "parallel: x", "set": "set: [1, 2]", "controllers": "controllers: [nope]",
+                       "sweepname": "name: ../x"}.items():
+        (tmp_path / f"{name}.yaml").write_text(f"base: {QUICKSTART}\n{body}\n")
+    before = sorted(p.name for p in tmp_path.iterdir())
+    started = time.monotonic()
+    proc = _cli(*args, cwd=tmp_path, timeout=60, RAY_ADDRESS="127.0.0.1:1")
+    assert message in _one_error_line(proc)
+    assert time.monotonic() - started < 30  # the address probe fails in seconds, not minutes
+    assert sorted(p.name for p in tmp_path.iterdir()) == before  # no runs/, no half-written folder
+
+
+def test_an_unwritable_out_is_refused_before_ray_starts(tmp_path: Path) -> None:
+    proc = _cli("train", QUICKSTART, "--out", "/proc/ars-dist-test/run", cwd=tmp_path, timeout=60)
+    assert "--out /proc/ars-dist-test/run" in _one_error_line(proc) and "Started a local Ray" not in proc.stderr
+
+
+def test_damaged_policy_files_are_exit_2(trained_run: Path, tmp_path: Path) -> None:
+    data = (trained_run / "policy.npz").read_bytes()
+    truncated = tmp_path / "truncated.npz"
+    truncated.write_bytes(data[: len(data) // 2])
+    assert "truncated.npz" in _one_error_line(run_cli("inspect", str(truncated), timeout=60))
+    flipped = bytearray(data)
+    flipped[len(data) // 3] ^= 0xFF  # a bit flip inside a member: the zip CRC no longer matches
+    (tmp_path / "flipped.npz").write_bytes(bytes(flipped))
+    assert "flipped.npz" in _one_error_line(run_cli("inspect", str(tmp_path / "flipped.npz"), timeout=60))
+    with np.load(trained_run / "policy.npz") as npz:  # a θ of the wrong shape: refused when read
+        arrays = {k: npz[k] for k in npz.files}
+    arrays["theta"] = np.zeros(arrays["theta"].shape[0] + 1)
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    (tmp_path / "shape.npz").write_bytes(buffer.getvalue())
+    line = _one_error_line(run_cli("inspect", str(tmp_path / "shape.npz"), timeout=60))
+    assert "theta must be 4 floats (one per observation), got shape (5,)" in line
+
+
+def _reseal(ckpt: Path) -> None:
+    """Rewrite a checkpoint's MANIFEST to match its (edited) files, as a careful forger would."""
+    import hashlib
+
+    manifest = {n: hashlib.sha256((ckpt / n).read_bytes()).hexdigest()
+                for n in (checkpoints.STATE_FILE, checkpoints.META_FILE)}
+    (ckpt / checkpoints.MANIFEST_FILE).write_text(json.dumps(manifest))
+
+
+def test_resume_falls_back_past_any_damage_and_checks_shapes_before_writing(trained_run: Path,
+                                                                           tmp_path: Path) -> None:
+    run = _copy(trained_run, tmp_path / "run")
+    ckpts = sorted((run / "checkpoints").iterdir())
+    (ckpts[-1] / checkpoints.MANIFEST_FILE).write_text("[1, 2]")  # a manifest that is a JSON list
+    with zipfile.ZipFile(ckpts[-2] / checkpoints.STATE_FILE) as z:  # a sealed object array
+        arrays = {n[:-4]: np.load(io.BytesIO(z.read(n)), allow_pickle=False) for n in z.namelist()}
+    arrays["theta"] = np.array([None] * arrays["theta"].shape[0], dtype=object)
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    (ckpts[-2] / checkpoints.STATE_FILE).write_bytes(buffer.getvalue())
+    _reseal(ckpts[-2])
+    assert checkpoints.latest(run).iteration == 2  # both skipped: the intact one before them is used
+    (run / "metrics.jsonl").write_text((run / "metrics.jsonl").read_text() + "[1]\n\x00garbage\n5\n")
+    proc = _cli("train", "--resume", str(run), "--set", "ars.iterations=5", "--force", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    rows = [json.loads(line) for line in (run / "metrics.jsonl").read_text().splitlines()]
+    assert [r["iteration"] for r in rows] == [1, 2, 3, 4, 5]
+    assert rows[2]["config_changed"] == {"ars.iterations": [4, 5]}
+
+
+def test_resume_refuses_a_hand_edited_config_naming_the_key(trained_run: Path, tmp_path: Path) -> None:
+    run = _copy(trained_run, tmp_path / "run")
+    text = (run / "config.yaml").read_text()
+    (run / "config.yaml").write_text(text.replace("step_size: 0.02", "step_size: 0.5"))
+    line = _one_error_line(_cli("train", "--resume", str(run), cwd=tmp_path))
+    assert "config.yaml differs from checkpoint ckpt-000004 at ars.step_size (0.02 → 0.5)" in line
+    assert (run / "config.yaml").read_text() != text  # the user's edit is kept, not silently rewritten
+
+
+def test_a_run_folders_env_is_not_imported_unless_trusted(trained_run: Path, tmp_path: Path) -> None:
+    run = _copy(trained_run, tmp_path / "run")
+    with np.load(run / "policy.npz") as npz:
+        arrays = {k: npz[k] for k in npz.files}
+    config = json.loads(str(arrays["config_json"]))
+    config["workers"]["env"] = "this:s"  # importing `this` prints the Zen of Python: visible if it ran
+    arrays["config_json"] = np.array(json.dumps(config))
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    (run / "policy.npz").write_bytes(buffer.getvalue())
+    proc = _cli("eval", str(run), cwd=tmp_path, timeout=60)
+    assert "names workers.env 'this:s', which is not built into ars-dist" in _one_error_line(proc)
+    assert "Zen of Python" not in proc.stdout + proc.stderr
+    ckpt = sorted((run / "checkpoints").iterdir())[-1]  # the same, through a resealed checkpoint
+    meta = json.loads((ckpt / checkpoints.META_FILE).read_text())
+    meta["config"]["workers"]["env"] = "this:s"
+    (ckpt / checkpoints.META_FILE).write_text(json.dumps(meta))
+    _reseal(ckpt)
+    proc = _cli("eval", str(ckpt), cwd=tmp_path, timeout=60)
+    assert "names workers.env 'this:s'" in _one_error_line(proc) and "Zen of Python" not in proc.stdout
+    proc = _cli("eval", str(run), "--trust", cwd=tmp_path, timeout=60)  # trusted: imported (and not callable)
+    assert "'this:s' is not a callable" in _one_error_line(proc) and "Zen of Python" in proc.stdout
+
+
+# --- one writer per folder ------------------------------------------------------------------------------
+
+def _start_long_run(tmp_path: Path, out: str) -> subprocess.Popen:
+    config = _toy_config(tmp_path, iterations=100_000)
+    proc = subprocess.Popen([sys.executable, "-m", "ars_dist.cli", "train", str(config), "--out", out],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                            env={**os.environ, "PYTHONPATH": str(REPO)})
+    for line in proc.stderr:
+        if line.startswith("iter 5/"):
+            return proc
+    raise AssertionError(f"the run did not start: {proc.wait()}")
+
+
+def test_a_second_writer_is_refused_naming_the_holder(tmp_path: Path) -> None:
+    proc = _start_long_run(tmp_path, "run")
+    try:
+        line = _one_error_line(_cli("train", "--resume", "run", cwd=tmp_path, timeout=60))
+        assert f"run is being written by PID {proc.pid} on host " in line
+        sweep = tmp_path / "s.yaml"
+        sweep.write_text(f"base: {_toy_config(tmp_path)}\ngrid: {{seed: [0]}}\ncontrollers: [ars]\n")
+        (tmp_path / "sweep_out").mkdir()
+        holder = subprocess.Popen([sys.executable, "-c", "import fcntl, os, sys, time; "
+                                   "fd = os.open('sweep_out/.lock', os.O_RDWR | os.O_CREAT); "
+                                   "fcntl.flock(fd, fcntl.LOCK_EX); os.write(fd, b'PID 424242 on host h'); "
+                                   "print('held', flush=True); time.sleep(60)"],
+                                  cwd=tmp_path, stdout=subprocess.PIPE, text=True)
+        assert holder.stdout.readline().strip() == "held"
+        try:
+            line = _one_error_line(_cli("sweep", str(sweep), "--out", "sweep_out", cwd=tmp_path, timeout=60))
+            assert "sweep_out is being written by PID 424242 on host h" in line
+            assert sorted(p.name for p in (tmp_path / "sweep_out").iterdir()) == [".lock"]
+        finally:
+            holder.kill()
+            holder.wait()
+    finally:
+        proc.send_signal(signal.SIGTERM)
+        proc.wait(timeout=60)
+
+
+def test_sigterm_exits_143_and_the_run_resumes_to_the_same_theta(tmp_path: Path) -> None:
+    proc = _start_long_run(tmp_path, "run")
+    proc.send_signal(signal.SIGTERM)
+    rest = proc.stderr.read()
+    assert proc.wait(timeout=60) == 143
+    assert "terminated (SIGTERM)" in rest and "SIGTERM received" not in rest  # no C++ stack dump
+    assert not list((tmp_path / "run").glob(".*.tmp"))
+    done = int(checkpoints.latest(tmp_path / "run").iteration)
+    total = done + 3
+    resumed = _cli("train", "--resume", "run", "--set", f"ars.iterations={total}", "--force", cwd=tmp_path)
+    assert resumed.returncode == 0, resumed.stderr
+    calm = _cli("train", str(_toy_config(tmp_path, iterations=total)), "--out", "calm_run", cwd=tmp_path)
+    assert calm.returncode == 0, calm.stderr
+    assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(calm.stdout)["theta_sha256"]
+
+
+def test_a_diverging_update_stops_the_run_keeping_the_last_finite_theta(tmp_path: Path) -> None:
+    config = _toy_config(tmp_path, iterations=20, step_size=100)
+    data = yaml.safe_load(config.read_text())
+    data["workers"]["env"] = "tests.fault_envs:nan_when_far"
+    config.write_text(yaml.safe_dump(data))
+    proc = _cli("train", str(config), "--out", "run", cwd=tmp_path)
+    assert proc.returncode == 1
+    assert "θ became non-finite at iteration 2 (ars.step_size 100.0" in proc.stderr
+    with np.load(tmp_path / "run" / "policy.npz") as npz:
+        assert int(npz["iteration"]) == 1 and np.all(np.isfinite(npz["theta"]))
+    for line in (tmp_path / "run" / "metrics.jsonl").read_text().splitlines():
+        json.loads(line, parse_constant=lambda token: pytest.fail(f"non-JSON token {token}"))
