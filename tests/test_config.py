@@ -121,3 +121,10 @@ def test_cli_refuses_eval_seeds_in_the_training_range(tmp_path: Path) -> None:
     assert proc.stderr.strip() == (
         "error: --seeds 999990:1000001 overlaps the training range 1000000–2147483647 (validation "
         "100000–199999, test 200000–299999); pass --allow-train-seeds to evaluate on training seeds anyway")
+
+
+def test_unquoted_numbers_and_max_for_depart_speed(tmp_path: Path) -> None:
+    for text, expected in (("0", 0.0), ("0.0", 0.0), ("13", 13.0), ("max", "max"), ("'max'", "max")):
+        path = tmp_path / "c.yaml"
+        path.write_text(f"scenario: {{platoon: {{depart_speed: {text}}}}}\n")
+        assert config_mod.load(path).scenario.platoon.depart_speed == expected
