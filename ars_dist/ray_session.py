@@ -7,6 +7,8 @@ import os
 import shutil
 import signal
 import socket
+import subprocess
+import sys
 import threading
 from pathlib import Path
 from typing import Any
@@ -98,6 +100,7 @@ def start(address: str | None, num_cpus: int) -> None:
         handle_sigterm()
         global _local_session_dir
         _local_session_dir = _session_dir()
+        _start_orphan_reaper()
         return
     check(address)
     address = resolve(address)
@@ -110,6 +113,21 @@ def start(address: str | None, num_cpus: int) -> None:
 
 
 _local_session_dir: Path | None = None
+
+
+def _start_orphan_reaper() -> None:
+    """A watchdog that stops this driver's local Ray processes if the driver dies without stopping
+    them (SIGKILL): see orphan_reaper. Linux only (it reads /proc)."""
+    from ars_dist import orphan_reaper
+
+    me = os.getpid()
+    mine = orphan_reaper.start_ticks(me)
+    if mine is None:
+        return
+    ours = [f"{pid}:{t}" for pid in orphan_reaper.descendants(me) if (t := orphan_reaper.start_ticks(pid))]
+    subprocess.Popen([sys.executable, "-m", "ars_dist.orphan_reaper", f"{me}:{mine}", *ours],
+                     start_new_session=True, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                     stderr=subprocess.DEVNULL, close_fds=True)
 
 
 def _session_dir() -> Path | None:

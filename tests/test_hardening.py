@@ -264,3 +264,17 @@ def test_a_diverging_update_stops_the_run_keeping_the_last_finite_theta(tmp_path
         assert int(npz["iteration"]) == 1 and np.all(np.isfinite(npz["theta"]))
     for line in (tmp_path / "run" / "metrics.jsonl").read_text().splitlines():
         json.loads(line, parse_constant=lambda token: pytest.fail(f"non-JSON token {token}"))
+
+
+def test_a_sigkilled_drivers_ray_processes_are_gone_within_seconds(tmp_path: Path) -> None:
+    from ars_dist import orphan_reaper
+
+    proc = _start_long_run(tmp_path, "run")
+    ours = {pid: orphan_reaper.start_ticks(pid) for pid in orphan_reaper.descendants(proc.pid)}
+    assert len(ours) >= 4  # GCS, raylet, agents, the two rollout workers, the reaper
+    proc.kill()
+    proc.wait()
+    deadline = time.monotonic() + 20  # Ray alone leaves its agents ≈ 60 s
+    while time.monotonic() < deadline and any(orphan_reaper.start_ticks(p) == t for p, t in ours.items()):
+        time.sleep(0.5)
+    assert [p for p, t in ours.items() if orphan_reaper.start_ticks(p) == t] == []
