@@ -8,6 +8,10 @@ File format (`.npz`, key `format` = "ars-dist-mlp-v1"):
   obs_clip          … then z clipped to ±obs_clip (0: no clipping), as SB3's VecNormalize does
   observation_names the state layout it expects, checked against the env before evaluation
   label             the controller's name in evaluation tables (e.g. "ppo")
+  output            optional: "linear" (default; PPO's Gaussian mean) or "tanh": the last layer's value z
+                    becomes output_low + (tanh(z) + 1)/2 · (output_high − output_low), as SB3's
+                    DDPG/TD3 actors squash and rescale their action
+  output_low/high   the bounds of a "tanh" output
 The env clips the output to [a_min, a_max], as it does for ARS's.
 """
 
@@ -25,6 +29,7 @@ from ars_dist.run_files import atomic_write_bytes, read_npz
 
 FORMAT = "ars-dist-mlp-v1"
 ACTIVATIONS = ("tanh", "relu")
+OUTPUTS = ("linear", "tanh")
 LABEL_PATTERN = re.compile(r"^[a-z][a-z0-9_-]{0,31}$")
 
 
@@ -42,6 +47,9 @@ class MLPSpec:
     obs_clip: float
     observation_names: tuple[str, ...]
     label: str
+    output: str = "linear"
+    output_low: float = 0.0
+    output_high: float = 0.0
 
     def to_arrays(self) -> dict[str, np.ndarray]:
         arrays = {
@@ -49,6 +57,9 @@ class MLPSpec:
             "obs_mean": self.obs_mean, "obs_std": self.obs_std, "obs_clip": np.array(self.obs_clip),
             "observation_names": np.array(self.observation_names),
         }
+        if self.output != "linear":
+            arrays.update(output=np.array(self.output), output_low=np.array(self.output_low),
+                          output_high=np.array(self.output_high))
         for i, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
             arrays[f"W{i}"], arrays[f"b{i}"] = w, b
         return arrays
@@ -69,14 +80,22 @@ class MLPSpec:
         weights = tuple(np.asarray(get(f"W{i}"), dtype=np.float64) for i in range(layers))
         biases = tuple(np.asarray(get(f"b{i}"), dtype=np.float64) for i in range(layers))
         names = tuple(str(x) for x in get("observation_names"))
+        output = str(arrays["output"]) if "output" in arrays else "linear"
+        low, high = (float(get("output_low")), float(get("output_high"))) if output != "linear" else (0.0, 0.0)
         spec = cls(weights, biases, str(get("activation")), np.asarray(get("obs_mean"), dtype=np.float64),
-                   np.asarray(get("obs_std"), dtype=np.float64), float(get("obs_clip")), names, str(get("label")))
+                   np.asarray(get("obs_std"), dtype=np.float64), float(get("obs_clip")), names, str(get("label")),
+                   output, low, high)
         spec._check(source)
         return spec
 
     def _check(self, source: str) -> None:
         if self.activation not in ACTIVATIONS:
             raise MLPFileError(f"{source}: activation '{self.activation}' (choose from {', '.join(ACTIVATIONS)})")
+        if self.output not in OUTPUTS:
+            raise MLPFileError(f"{source}: output '{self.output}' (choose from {', '.join(OUTPUTS)})")
+        if self.output == "tanh" and not (math.isfinite(self.output_low) and math.isfinite(self.output_high)
+                                          and self.output_low < self.output_high):
+            raise MLPFileError(f"{source}: a tanh output needs finite output_low < output_high")
         if not LABEL_PATTERN.match(self.label):
             raise MLPFileError(f"{source}: label '{self.label}' must match {LABEL_PATTERN.pattern}")
         width = len(self.observation_names)
@@ -112,6 +131,8 @@ class MLPPolicy:
             if i < last:
                 z = self._act(z)
         a = float(z[0])
+        if s.output == "tanh":
+            a = s.output_low + 0.5 * (math.tanh(a) + 1.0) * (s.output_high - s.output_low)
         return a if math.isfinite(a) else -math.inf
 
 

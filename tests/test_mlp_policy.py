@@ -113,17 +113,25 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
     assert not json_out.exists()
 
 
-def test_ppo_example_exports_what_sb3_trained(tmp_path: Path) -> None:
+@pytest.mark.parametrize("algo", ["ppo", "td3"])
+def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str) -> None:
     pytest.importorskip("stable_baselines3")
-    from workers import ppo_example
+    from workers import drl_baseline
 
-    out = tmp_path / "ppo"
-    code = ppo_example.main([str(CONFIGS / "quickstart.yaml"), "--set", "scenario.platoon.hdvs=1",
-                             "--timesteps", "512", "--out", str(out)])
+    out = tmp_path / algo
+    code = drl_baseline.main([str(CONFIGS / "quickstart.yaml"), "--set", "scenario.platoon.hdvs=1", "--algo", algo,
+                              "--timesteps", "600", "--eval-every", "300", "--eval-episodes", "1", "--out", str(out)])
     assert code == 0
-    summary = json.loads((out / "ppo_training.json").read_text())
-    assert summary["timesteps"] == 512 and summary["episodes"] >= 1
-    assert summary["export_max_abs_diff"] < 1e-4
-    spec = mlp_policy.load(out / "ppo_policy.npz")
-    assert spec.label == "ppo" and len(spec.observation_names) == 16 and spec.activation == "tanh"
-    assert [w.shape for w in spec.weights] == [(64, 16), (64, 64), (1, 64)] and spec.obs_clip == 10.0
+    summary = json.loads((out / "training.json").read_text())
+    assert summary["timesteps"] == 600 and summary["episodes"] >= 1 and summary["algo"] == algo
+    assert summary["export_max_abs_diff"] < 1e-4  # the numpy forward pass is SB3's deterministic action
+    curve = [json.loads(line) for line in (out / "curve.jsonl").read_text().splitlines()]
+    assert [row["env_steps"] for row in curve][:2] == [300, 600] and curve[0]["validation"]["episodes"] == 1
+    spec = mlp_policy.load(out / "policy.npz")
+    assert spec.label == algo and len(spec.observation_names) == 16 and spec.obs_clip == 10.0
+    if algo == "ppo":
+        assert spec.activation == "tanh" and spec.output == "linear"
+        assert [w.shape for w in spec.weights] == [(64, 16), (64, 64), (1, 64)]
+    else:  # TD3's μ: ReLU layers, tanh output rescaled to [a_min, a_max]
+        assert spec.activation == "relu" and (spec.output, spec.output_low, spec.output_high) == ("tanh", -4.5, 3.0)
+        assert [w.shape for w in spec.weights] == [(400, 16), (300, 400), (1, 300)]

@@ -1,0 +1,223 @@
+"""The deep-RL baselines of the paper (PPO, DDPG; TD3 too) trained by stable-baselines3 on the platoon MDP
+through the gymnasium adapter, with a learning curve, then exported as an ars-dist MLP policy file so
+`ars-dist eval --policy` compares them with ARS, IDM and GLOSA on the same held-out seeds.
+
+    pip install -e '.[ppo]'
+    python -m workers.drl_baseline configs/quickstart.yaml --algo td3 --timesteps 375000 --out runs/td3
+    ars-dist eval runs/quickstart --policy td3=runs/td3/policy.npz --controllers ars,idm,glosa --episodes 25
+
+Tuning is on the validation seeds only: every `--eval-every` environment steps the deterministic policy
+runs `--eval-episodes` validation episodes (from `eval.seeds_from`), and `curve.jsonl` records them next
+to the environment steps and the wall-clock — the x axes of the paper's Fig. 5. Training episodes draw
+their seeds from the training range. One process, one simulation, no Ray: what another library sees of
+our MDP. The export is checked against SB3's own deterministic action on one episode before it is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ars_dist import mlp_policy, provenance
+from ars_dist.config import Config, ConfigError, load
+from ars_dist.run_files import atomic_write_bytes, json_text
+
+ALGOS = ("ppo", "ddpg", "td3")
+
+
+def export_actor(model: Any, vec_normalize: Any, observation_names: list[str], label: str) -> mlp_policy.MLPSpec:
+    """SB3's deterministic actor as an MLPSpec: PPO's Gaussian mean (policy_net → action_net, linear
+    output) or DDPG/TD3's μ network (ReLU layers, tanh output rescaled to the action bounds)."""
+    import torch
+
+    policy = model.policy
+    if hasattr(policy, "mlp_extractor"):  # PPO
+        modules = [*policy.mlp_extractor.policy_net, policy.action_net]
+        output, low, high = "linear", 0.0, 0.0
+    else:  # DDPG / TD3: actor.mu = Linear, ReLU, …, Linear, Tanh
+        modules = list(policy.actor.mu)
+        if not isinstance(modules[-1], torch.nn.Tanh):
+            raise ValueError("cannot export an off-policy actor without its final tanh")
+        modules = modules[:-1]
+        output = "tanh"
+        low, high = float(model.action_space.low[0]), float(model.action_space.high[0])
+    layers = [m for m in modules if isinstance(m, torch.nn.Linear)]
+    kinds = {type(m).__name__ for m in modules if not isinstance(m, torch.nn.Linear)}
+    activation = {"Tanh": "tanh", "ReLU": "relu"}.get(kinds.pop() if len(kinds) == 1 else "", None)
+    if activation is None:
+        raise ValueError(f"cannot export an actor with activations {kinds or 'none'}")
+    weights = tuple(m.weight.detach().double().numpy().copy() for m in layers)
+    biases = tuple(m.bias.detach().double().numpy().copy() for m in layers)
+    rms = vec_normalize.obs_rms
+    return mlp_policy.MLPSpec(
+        weights, biases, activation, np.asarray(rms.mean, dtype=np.float64),
+        np.sqrt(np.asarray(rms.var, dtype=np.float64) + vec_normalize.epsilon), float(vec_normalize.clip_obs),
+        tuple(observation_names), label, output, low, high)
+
+
+def sb3_action(model: Any, vec_normalize: Any, obs: np.ndarray) -> float:
+    """SB3's own deterministic action for one raw observation (before the env's clipping)."""
+    action, _ = model.predict(vec_normalize.normalize_obs(obs[None, :]), deterministic=True)
+    return float(np.asarray(action).reshape(-1)[0])
+
+
+def check_export(spec: mlp_policy.MLPSpec, model: Any, vec_normalize: Any, env: Any, seed: int) -> float:
+    """Largest |numpy action − SB3 action| over one episode's states. PPO's `predict` clips to the
+    action bounds, so both sides are compared clipped, as the env applies them."""
+    exported = mlp_policy.MLPPolicy(spec)
+    low, high = float(env.action_space.low[0]), float(env.action_space.high[0])
+    obs, _ = env.reset(seed=seed)
+    worst, done = 0.0, False
+    while not done:
+        ours = exported(obs)
+        worst = max(worst, abs(float(np.clip(ours, low, high)) - sb3_action(model, vec_normalize, obs)))
+        obs, _r, terminated, truncated, _info = env.step(np.array([ours]))
+        done = terminated or truncated
+    return worst
+
+
+def evaluate(model: Any, vec_normalize: Any, env: Any, seeds: list[int]) -> dict[str, Any]:
+    """The deterministic policy on `seeds`: mean return and how many episodes got the platoon across."""
+    returns, crossed = [], 0
+    for seed in seeds:
+        obs, _ = env.reset(seed=seed)
+        total, done, info = 0.0, False, {}
+        while not done:
+            obs, reward, terminated, truncated, info = env.step(np.array([sb3_action(model, vec_normalize, obs)]))
+            total += reward
+            done = terminated or truncated
+        returns.append(total)
+        crossed += info.get("ended_by") == "crossed"
+    return {"return": float(np.mean(returns)), "crossed": crossed, "episodes": len(seeds)}
+
+
+def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: float | None) -> Any:
+    from stable_baselines3 import DDPG, PPO, TD3
+    from stable_baselines3.common.noise import NormalActionNoise
+
+    common: dict[str, Any] = {"seed": config.seed, "device": "cpu", "verbose": 0, "gamma": gamma}
+    if learning_rate is not None:
+        common["learning_rate"] = learning_rate
+    if algo == "ppo":
+        return PPO("MlpPolicy", vec, n_steps=2048, batch_size=64, **common)
+    span = config.mdp.a_max - config.mdp.a_min
+    noise = NormalActionNoise(np.zeros(1), np.array([0.1 * span]))  # 10 % of the action range
+    cls = DDPG if algo == "ddpg" else TD3
+    return cls("MlpPolicy", vec, action_noise=noise, buffer_size=300_000, learning_starts=5_000, **common)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m workers.drl_baseline", description=__doc__.split("\n\n")[0])
+    p.add_argument("config", type=Path)
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--algo", choices=ALGOS, default="ppo")
+    p.add_argument("--timesteps", type=int, default=50000, help="decision steps to train (default 50000)")
+    p.add_argument("--gamma", type=float, default=0.99, help="discount (ARS sums the episode undiscounted)")
+    p.add_argument("--learning-rate", type=float, help="default: SB3's for the algorithm")
+    p.add_argument("--eval-every", type=int, default=25000, help="validation evaluation period (env steps)")
+    p.add_argument("--eval-episodes", type=int, default=5, help="validation episodes per evaluation")
+    p.add_argument("--label", help="the policy's name in evaluation tables (default: the algorithm)")
+    p.add_argument("--out", type=Path, default=Path("runs/drl"))
+    args = p.parse_args(argv)
+    try:
+        config = load(args.config, args.overrides)
+    except ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    label = args.label or args.algo
+    problems = [f"--{name} must be ≥ 1" for name, v in (("timesteps", args.timesteps), ("eval-every", args.eval_every),
+                                                          ("eval-episodes", args.eval_episodes)) if v < 1]
+    if not 0 < args.gamma <= 1:
+        problems.append("--gamma must be in (0, 1]")
+    if not mlp_policy.LABEL_PATTERN.match(label):
+        problems.append(f"--label must match {mlp_policy.LABEL_PATTERN.pattern}")
+    if problems:
+        print(f"error: {problems[0]}", file=sys.stderr)
+        return 2
+    try:
+        import torch
+        from stable_baselines3.common.callbacks import BaseCallback
+        from stable_baselines3.common.monitor import Monitor
+        from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+    except ImportError as err:
+        print(f"error: {err.name} is missing: pip install -e '.[ppo]'", file=sys.stderr)
+        return 2
+    from workers.gym_env import PlatoonGymEnv
+
+    torch.set_num_threads(1)  # a small MLP: threads only fight the simulation for the cores
+    args.out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    train_env, eval_env = PlatoonGymEnv(config), PlatoonGymEnv(config)
+    vec = VecNormalize(DummyVecEnv([lambda: Monitor(train_env)]), norm_obs=True, norm_reward=True, clip_obs=10.0,
+                       gamma=args.gamma)
+    vec.seed(config.seed)
+    model = build(args.algo, vec, config, args.gamma, args.learning_rate)
+    seeds = [config.eval.seeds_from + i for i in range(args.eval_episodes)]
+    if seeds[-1] > config.seeds.validation[1]:
+        print(f"error: --eval-episodes {args.eval_episodes} from eval.seeds_from runs past the validation range",
+              file=sys.stderr)
+        return 2
+    curve_path = args.out / "curve.jsonl"
+    curve_path.write_text("")
+    train_wall = [0.0]
+
+    class Curve(BaseCallback):
+        """Every eval_every steps: the validation score, with steps and training wall-clock (eval excluded)."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.last = time.perf_counter()
+            self.next = args.eval_every
+
+        def _on_step(self) -> bool:
+            if self.num_timesteps >= self.next:
+                self.next += args.eval_every
+                train_wall[0] += time.perf_counter() - self.last
+                returns = vec.venv.envs[0].get_episode_rewards()
+                vec.training = False
+                row = {"env_steps": self.num_timesteps, "train_wall_s": round(train_wall[0], 2),
+                       "episodes": len(returns),
+                       "train_return_last10": float(np.mean(returns[-10:])) if returns else None,
+                       "validation": evaluate(model, vec, eval_env, seeds)}
+                vec.training = True
+                with open(curve_path, "a") as fh:
+                    fh.write(json_text(row) + "\n")
+                self.last = time.perf_counter()
+            return True
+
+    model.learn(total_timesteps=args.timesteps, callback=Curve())
+    vec.training = False
+    spec = export_actor(model, vec, list(train_env.platoon.observation_names), label)
+    worst = check_export(spec, model, vec, eval_env, seed=config.seeds.validation[0])
+    if worst > 1e-4:
+        print(f"error: the exported actor differs from SB3's by {worst:.2e}; no policy written", file=sys.stderr)
+        return 1
+    policy_path = args.out / "policy.npz"
+    mlp_policy.save(policy_path, spec)
+    returns = vec.venv.envs[0].get_episode_rewards()  # the Monitor's: raw, not normalised, returns
+    summary = {"algo": args.algo, "label": label, "timesteps": args.timesteps, "gamma": args.gamma,
+               "learning_rate": args.learning_rate, "episodes": len(returns),
+               "last_10_returns_mean": float(np.mean(returns[-10:])) if returns else None,
+               "final_validation": evaluate(model, vec, eval_env, seeds),
+               "export_max_abs_diff": worst, "policy": str(policy_path), "config_sha256": config.sha256(),
+               "config": config.to_dict(),
+               "provenance": provenance.collect(["python", "-m", "workers.drl_baseline", *(argv or sys.argv[1:])],
+                                                time.perf_counter() - started, {"config": config.sha256()})}
+    atomic_write_bytes(args.out / "training.json", json_text(summary, indent=1).encode())
+    train_env.close()
+    eval_env.close()
+    print(json.dumps({k: summary[k] for k in ("algo", "timesteps", "episodes", "final_validation")}))
+    sets = "".join(f" --set {o}" for o in args.overrides)
+    print(f"next: ars-dist eval {args.config}{sets} --policy {label}={policy_path} --controllers idm,glosa "
+          "--episodes 25")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
