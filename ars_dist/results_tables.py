@@ -116,6 +116,35 @@ def sweep_table(path: Path) -> str:
     return text.split("\n", 2)[-1]  # without the "# Sweep NAME" heading
 
 
+def per_seed_table(path: Path) -> str:
+    """A sweep over training seeds, one row per seed (each the mean over the evaluation episodes),
+    then the mean ± 95 % CI over the seeds: how much the result depends on the training seed."""
+    doc = _load(path)
+    cells = doc["cells"]
+    controllers = [c for c in ("ars", "idm", "glosa") if cells and c in cells[0]["controllers"]]
+    keys = (("return", 1), ("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2))
+    head = ["training seed"] + [f"{c} {k}" for c in controllers for k in ("return", "energy/veh (Wh)",
+                                                                           "delay/veh (s)", "cut")]
+    lines = ["| " + " | ".join(head) + " |", "|---|" + "---:|" * (len(head) - 1)]
+    for cell in cells:
+        row = [str(cell["values"].get("seed", cell["cell"]))]
+        for c in controllers:
+            res = cell["controllers"][c]
+            row += [f"{res[k]:.{d}f}" if res.get(k) is not None else "–" for k, d in keys]
+            row.append(str(res.get("cut_episodes", 0)))
+        lines.append("| " + " | ".join(row) + " |")
+    row = [f"mean over {len(cells)} seeds"]
+    for c in controllers:
+        row += [_pm(evaluation.spread([cell["controllers"][c].get(k) for cell in cells]), d) for k, d in keys]
+        row.append(str(sum(cell["controllers"][c].get("cut_episodes", 0) for cell in cells)))
+    lines.append("| " + " | ".join(row) + " |")
+    seeds = cells[0]["seeds"] if cells else []
+    split = cells[0].get("split", "test") if cells else "test"
+    lines += ["", f"Each row: {len(seeds)} {split} episodes ({seeds[0]}–{seeds[-1]}); the last row: mean ± 95 % CI "
+                  "over the training seeds." if seeds else "no cells"]
+    return "\n".join(lines)
+
+
 def bench_table(path: Path) -> str:
     """`ars-dist bench --json` as the ratio table (measured side by side in one run)."""
     doc = _load(path)
@@ -164,7 +193,7 @@ def bench_growth_table(path: Path) -> str:
     return "\n".join(lines).rstrip()
 
 
-KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table,
+KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
 
 
