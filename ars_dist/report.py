@@ -175,6 +175,35 @@ def grid_bars(rows: list[dict[str, Any]], controllers: list[str], path: Path) ->
     plt.close(fig)
 
 
+def distributions(groups: dict[str, list[dict[str, Any]]], controllers: list[str], path: Path) -> None:
+    """Box plots of per-episode delay and energy per vehicle (paper Fig. 6): for every grid point and
+    controller, all evaluation episodes of all its training seeds; energy without the episodes whose
+    platoon did not cross (as the tables), delay with them (their penalty is part of the delay)."""
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(max(9, 1.2 * len(groups) * len(controllers) + 3), 4.6))
+    for ax, key, label in ((axes[0], "delay_per_vehicle_s", "delay per vehicle (s)"),
+                           (axes[1], "energy_per_vehicle_wh", "energy per vehicle (Wh)")):
+        data, labels, colours = [], [], []
+        for name, cells in groups.items():
+            for c in controllers:
+                values = [e[key] for cell in cells for e in cell["controllers"].get(c, {}).get("episodes", [])
+                          if e.get(key) is not None and (key != "energy_per_vehicle_wh" or evaluation.crossed(e))]
+                data.append(values or [np.nan])
+                labels.append(f"{c}\n{name}" if len(groups) > 1 else c)
+                colours.append({"idm": "#7f7f7f", "glosa": "#ff7f0e"}.get(c, "#1f77b4"))
+        parts = ax.boxplot(data, patch_artist=True, widths=0.6)
+        for patch, colour in zip(parts["boxes"], colours, strict=True):
+            patch.set_facecolor(colour)
+            patch.set_alpha(0.6)
+        ax.set_xticks(range(1, len(labels) + 1), labels, fontsize=7, rotation=30 if len(labels) > 6 else 0)
+        ax.set_ylabel(label)
+        ax.grid(axis="y", alpha=0.3)
+    fig.suptitle("distribution over the evaluation episodes (all training seeds pooled)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=FIG_DPI)
+    plt.close(fig)
+
+
 def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
     """Figures and page for one run; the episodes it needs run on `pool` (the caller owns it)."""
     out = run_dir / "report"
@@ -218,6 +247,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
                     out / "training.png")
     controllers = [c for c in ("ars", "idm", "glosa") if any(f"{c}_energy_wh" in r for r in doc["rows"])]
     grid_bars(doc["rows"], controllers, out / "grid.png")
+    distributions(groups, controllers, out / "distributions.png")
     # Time–space: the first training seed of up to three groups (first, middle, last), each next to IDM
     # in its own scenario, on the first evaluation seed.
     names = list(groups)
@@ -234,6 +264,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
         f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
         "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
         "## Controllers per grid point", "", "![controllers per grid point](grid.png)", "",
+        "## Distributions over the evaluation episodes", "", "![distributions](distributions.png)", "",
         f"## Time–space diagrams (first training seed of {', '.join(picked)}; evaluation seed {seed})", "",
         "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",
         "![time-space](timespace.png)", "",

@@ -73,7 +73,7 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
 
     page = report.report_sweep(out, pool) / "README.md"
     text = page.read_text()
-    for name in ("training.png", "grid.png", "timespace.png"):
+    for name in ("training.png", "grid.png", "distributions.png", "timespace.png"):
         assert f"]({name})" in text
         width, height = _png_size(page.parent / name)
         assert width >= 600 and height >= 300
