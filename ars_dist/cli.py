@@ -88,6 +88,8 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--episodes", type=int, default=5, help="evaluation episodes when the run has no eval.json")
     rp.add_argument("--workers", type=int, default=2)
     rp.add_argument("--trust", action="store_true", help=TRUST_HELP)
+    rp.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR",
+                    help="a workers.drl_baseline run to draw next to a run's learning curve (paper Fig. 5)")
 
     b = sub.add_parser("bench", help="performance ratios, measured side by side (a few minutes)")
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
@@ -476,12 +478,21 @@ def cmd_report(args: argparse.Namespace) -> int:
         configs = [run_files.load_snapshot(target).config]  # a clear error for a path that is neither
     for c in configs:
         _check_trusted(c, target, args)
+    compare: dict[str, Path] = {}
+    for item in args.compare:
+        label, sep, folder = item.partition("=")
+        if not sep or not label or not (Path(folder) / "curve.jsonl").is_file():
+            raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a workers.drl_baseline run), "
+                           f"got '{item}'")
+        compare[label] = Path(folder)
+    if compare and is_sweep:
+        raise BadInput("--compare draws next to one run's learning curve: give a run directory, not a sweep")
     config = configs[0]
     _lock(target, "report")  # it writes target/report/
     ray_session.start(None, args.workers)
     pool = WorkerPool(config, args.workers)
     try:
-        out = report.report_sweep(target, pool) if is_sweep else report.report_run(target, pool, args.episodes)
+        out = report.report_sweep(target, pool) if is_sweep else report.report_run(target, pool, args.episodes, compare)
     finally:
         pool.shutdown()
     print(f"report → {out / 'README.md'}", file=sys.stderr)

@@ -204,12 +204,59 @@ def distributions(groups: dict[str, list[dict[str, Any]]], controllers: list[str
     plt.close(fig)
 
 
-def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
-    """Figures and page for one run; the episodes it needs run on `pool` (the caller owns it)."""
+def _ars_curve(run_dir: Path) -> tuple[list[int], list[float], list[float]]:
+    """(decision steps so far, training wall-clock so far, validation return) at ARS's evaluations."""
+    steps, walls, values, total = [], [], [], 0
+    for row in _rows(run_dir):
+        total += int(row.get("decision_steps") or 0)
+        if row.get("eval_return") is not None:
+            steps.append(total)
+            walls.append(float(row.get("elapsed_s") or 0.0))
+            values.append(float(row["eval_return"]))
+    return steps, walls, values
+
+
+def _drl_curve(folder: Path) -> tuple[list[int], list[float], list[float]]:
+    """The same from a `workers.drl_baseline` run's curve.jsonl."""
+    steps, walls, values = [], [], []
+    for line in (folder / "curve.jsonl").read_text().splitlines():
+        row = json.loads(line)
+        steps.append(int(row["env_steps"]))
+        walls.append(float(row["train_wall_s"]))
+        values.append(float(row["validation"]["return"]))
+    return steps, walls, values
+
+
+def learning_curves(ars_run: Path, others: dict[str, Path], path: Path) -> None:
+    """Paper Fig. 5: the validation return against environment (decision) steps and against training
+    wall-clock, ARS (on its workers) next to deep-RL baselines (one process each)."""
+    plt = _plt()
+    curves = {"ars": _ars_curve(ars_run), **{label: _drl_curve(folder) for label, folder in others.items()}}
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=True)
+    for label, (steps, walls, values) in curves.items():
+        axes[0].plot(steps, values, marker=".", lw=1.2, label=label)
+        axes[1].plot(walls, values, marker=".", lw=1.2, label=label)
+    axes[0].set_xlabel("environment (decision) steps")
+    axes[1].set_xlabel("training wall-clock (s)")
+    axes[0].set_ylabel("validation return")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("learning curves on the validation seeds")
+    fig.tight_layout()
+    fig.savefig(path, dpi=FIG_DPI)
+    plt.close(fig)
+
+
+def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict[str, Path] | None = None) -> Path:
+    """Figures and page for one run; the episodes it needs run on `pool` (the caller owns it).
+    `compare`: deep-RL runs (label → workers.drl_baseline folder) for the learning-curve figure."""
     out = run_dir / "report"
     out.mkdir(exist_ok=True)
     snap = load_snapshot(run_dir)
     training_curves({snap.config.name: [run_dir]}, out / "training.png")
+    if compare:
+        learning_curves(run_dir, compare, out / "learning_curves.png")
     eval_json = run_dir / "eval.json"
     if eval_json.exists():
         results = json.loads(eval_json.read_text())["controllers"]
@@ -225,6 +272,8 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5) -> Path:
         f"# Report: {snap.config.name} ({run_dir})", "",
         f"Iteration {snap.iteration}, config sha256 `{snap.config.sha256()[:16]}`.", "",
         "## Training", "", "![training curve](training.png)", "",
+        *(["## Learning curves against deep RL (validation seeds)", "", "![learning curves](learning_curves.png)", ""]
+          if compare else []),
         "## Controllers", "", evaluation.markdown_table(results), "", "![controllers](controllers.png)", "",
         f"## Time–space diagram (seed {seed})", "",
         "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",

@@ -78,10 +78,20 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
         width, height = _png_size(page.parent / name)
         assert width >= 600 and height >= 300
     run_dir = out / "cells" / "seed=0" / "run"
-    proc = run_cli("report", str(run_dir), "--episodes", "1", "--workers", "1", timeout=600)
+    drl = out.parent / "ppo"  # a deep-RL run's learning curve, in workers.drl_baseline's format
+    drl.mkdir()
+    (drl / "curve.jsonl").write_text("".join(json.dumps(
+        {"env_steps": 100 * i, "train_wall_s": 1.5 * i, "episodes": i, "train_return_last10": -3000.0,
+         "validation": {"return": -3000.0 + 10 * i, "crossed": 0, "episodes": 1}}) + "\n" for i in (1, 2, 3)))
+    proc = run_cli("report", str(run_dir), "--episodes", "1", "--workers", "1", "--compare", f"ppo={drl}",
+                   timeout=600)
     assert proc.returncode == 0, proc.stderr
     assert _png_size(run_dir / "report" / "timespace.png") == (1200, 450)  # 12 × 4.5 in at 100 dpi
-    assert "| ars |" in (run_dir / "report" / "README.md").read_text()
+    assert _png_size(run_dir / "report" / "learning_curves.png") == (1100, 400)
+    text = (run_dir / "report" / "README.md").read_text()
+    assert "| ars |" in text and "](learning_curves.png)" in text
+    proc = run_cli("report", str(run_dir), "--compare", f"ppo={out}", timeout=60)
+    assert proc.returncode == 2 and "--compare expects LABEL=DIR with DIR/curve.jsonl" in proc.stderr
 
 
 def test_smoothing_is_the_papers() -> None:

@@ -121,7 +121,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--gamma", type=float, default=0.99, help="discount (ARS sums the episode undiscounted)")
     p.add_argument("--learning-rate", type=float, help="default: SB3's for the algorithm")
     p.add_argument("--eval-every", type=int, default=25000, help="validation evaluation period (env steps)")
-    p.add_argument("--eval-episodes", type=int, default=5, help="validation episodes per evaluation")
+    p.add_argument("--eval-episodes", type=int,
+                   help="validation episodes per evaluation (default eval.episodes: the seeds ARS's evaluations use)")
     p.add_argument("--label", help="the policy's name in evaluation tables (default: the algorithm)")
     p.add_argument("--out", type=Path, default=Path("runs/drl"))
     args = p.parse_args(argv)
@@ -131,6 +132,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     label = args.label or args.algo
+    args.eval_episodes = args.eval_episodes or config.eval.episodes
     problems = [f"--{name} must be ≥ 1" for name, v in (("timesteps", args.timesteps), ("eval-every", args.eval_every),
                                                           ("eval-episodes", args.eval_episodes)) if v < 1]
     if not 0 < args.gamma <= 1:
