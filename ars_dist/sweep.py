@@ -342,7 +342,9 @@ def write_tables(sweep: Sweep, results: list[dict[str, Any]], out: Path) -> list
 
 
 def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
-    axes = [k for k in (rows[0] if rows else {}) if "." in k and not k.startswith(tuple(sweep.controllers))]
+    # the grid point's keys come first in a row, then "training_seeds" (table_rows); a key may itself start
+    # with a controller's name (ars.step_size) or be a whole section (ars), so no name filter is used
+    axes = list(itertools.takewhile(lambda k: k != "training_seeds", rows[0])) if rows else []
     head = axes + ["seeds"]
     for c in sweep.controllers:
         head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -147,6 +148,18 @@ def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
     table = sweep.markdown(sw, rows)
     assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 0 | 56.0% | -8.7% | 50.00 | 46.00 | 0 |" in table
     assert "| 1.0/6.0 | 2 | 47.00 † | 50.00 | 2 |" in table
+
+
+def test_a_grid_key_named_like_a_controller_is_a_table_column() -> None:
+    # ars.step_size starts with "ars", and a grid may set a whole section (ars: {...}): both are columns
+    sw = SimpleNamespace(name="t", controllers=["ars", "idm"], split="validation")
+    res = {"energy_per_vehicle_wh": 1.0, "delay_per_vehicle_s": 2.0, "stops_per_vehicle": 0.0, "return": -3.0}
+    cells = [{"values": {"ars.step_size": a, "seed": 0}, "controllers": {"ars": res, "idm": res}} for a in (0.02, 0.1)]
+    text = sweep.markdown(sw, sweep.table_rows(sw, cells))
+    assert "| ars.step_size | seeds | ars energy/veh (Wh) |" in text and "| 0.02 | 1 | 1.00 |" in text
+    cells = [{"values": {"ars": {"directions": k}, "seed": 0}, "controllers": {"ars": res, "idm": res}}
+             for k in (8, 32)]
+    assert "| ars | seeds |" in sweep.markdown(sw, sweep.table_rows(sw, cells))
 
 
 def test_paired_differences_vs_glosa_by_hand() -> None:
