@@ -1,7 +1,8 @@
 # Paper Table III: the weights ω1/ω2 (energy/delay) from 1/6 to 6/1, ER reward, 1+3 platoon.
 name: table3
 base: ../quickstart.yaml
-set: {eval.episodes: 5, eval.every: 50, logging.mcap: none}
+# α = 0.03: chosen on the validation seeds (results/alpha); 25 test episodes per controller.
+set: {ars.step_size: 0.03, eval.episodes: 25, eval.every: 50, logging.mcap: none}
 grid:
   mdp.weights:
     - {energy: 1.0, delay: 1.0}
