@@ -64,7 +64,12 @@ def _commit_exists(commit: str) -> bool:
 def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     doc = json.loads(path.read_text())
     prov = doc["provenance"]
-    assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"][0] == "ars-dist"
+    assert prov["commit"] and _commit_exists(prov["commit"])
+    if prov["command"][:3] == ["python", "-m", "workers.drl_baseline"]:  # a deep-RL baseline's training.json
+        from_dict(doc["config"])
+        assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
+        return
+    assert prov["command"][0] == "ars-dist"
     if "controllers" not in doc:  # a bench document: its config is the one named on its command line
         return
     if prov.get("written_by") == "hand":  # the code of that commit wrote no provenance; its config format differs
