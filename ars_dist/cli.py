@@ -13,8 +13,10 @@ from pathlib import Path
 from typing import Any
 
 from ars_dist import config as config_mod
-from ars_dist import evaluation, provenance, ray_session, run_files
-from ars_dist.checkpoints import CheckpointError
+from ars_dist.experiments import evaluation
+from ars_dist.pool import ray_session
+from ars_dist.store import provenance, run_files
+from ars_dist.store.checkpoints import CheckpointError
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 KNOWN_CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
@@ -62,7 +64,7 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--controllers",
                    help="comma-separated: ars,idm,glosa,sumo_idm (default: ars,idm for a run, idm for a config)")
     e.add_argument("--policy", dest="policies", action="append", default=[], metavar="LABEL=FILE",
-                   help="also evaluate an MLP policy file of another library (ars_dist.mlp_policy) as LABEL")
+                   help="also evaluate an MLP policy file of another library (ars_dist.algo.mlp_policy) as LABEL")
     e.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     e.add_argument("--workers", type=int)
     e.add_argument("--address")
@@ -135,7 +137,7 @@ _HELD_LOCKS: list[Any] = []
 
 def _lock(folder: Path, what: str) -> None:
     """Become the only writer of `folder` until the command ends (see run_lock)."""
-    from ars_dist.run_lock import FolderBusy, FolderLock
+    from ars_dist.store.run_lock import FolderBusy, FolderLock
 
     try:
         _HELD_LOCKS.append(FolderLock(folder).acquire())
@@ -181,7 +183,7 @@ def _dry_run(what: dict[str, Any]) -> int:
 
 
 def _start_pool(config: config_mod.Config, workers: int | None, address: str | None):
-    from ars_dist.pool import WorkerPool
+    from ars_dist.pool.worker_pool import WorkerPool
 
     count = workers or config.workers.count
     try:
@@ -200,7 +202,7 @@ def _resume_target(args: argparse.Namespace):
     """(config, checkpoint, changes) to continue from the latest intact checkpoint. The config is the run's
     own config.yaml (hand edits included) or --config; one that differs from the checkpoint's is refused
     naming the first differing key, unless --force."""
-    from ars_dist import checkpoints
+    from ars_dist.store import checkpoints
 
     run_files.RunDir.open(args.resume)
     try:
@@ -224,7 +226,7 @@ def _resume_target(args: argparse.Namespace):
 
 
 def cmd_train(args: argparse.Namespace) -> int:
-    from ars_dist.run_lock import is_only_lock
+    from ars_dist.store.run_lock import is_only_lock
 
     _positive(args.workers, "--workers")
     changes: list[tuple[str, Any, Any]] = []
@@ -254,7 +256,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         if not is_only_lock(out):  # another run got there between the check and the lock
             raise BadInput(f"run directory {out} already exists and is not empty (choose another --out)")
     pool = _start_pool(config, args.workers, args.address)
-    from ars_dist.trainer import TrainState, train
+    from ars_dist.experiments.trainer import TrainState, train
 
     state = None
     if args.resume is None:
@@ -326,7 +328,7 @@ def _eval_seeds(args: argparse.Namespace, config: config_mod.Config) -> list[int
 
 def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any]:
     """`--policy LABEL=FILE` → {label: MLPSpec}, each file read and checked before any Ray start."""
-    from ars_dist import mlp_policy
+    from ars_dist.algo import mlp_policy
 
     external: dict[str, Any] = {}
     for item in policies:
@@ -402,7 +404,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
 
 
 def cmd_logs(args: argparse.Namespace) -> int:
-    from ars_dist import rollout_log
+    from ars_dist.store import rollout_log
 
     if not rollout_log.log_files(args.run_dir):
         raise BadInput(f"{args.run_dir} holds no rollouts/*.mcap")
@@ -426,7 +428,7 @@ def cmd_logs(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
-    from ars_dist import sweep as sweep_mod
+    from ars_dist.experiments import sweep as sweep_mod
 
     _positive(args.workers, "--workers")
     sweep = sweep_mod.load_sweep(args.sweep_file, args.overrides, args.grid)
@@ -459,8 +461,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def cmd_report(args: argparse.Namespace) -> int:
-    from ars_dist import report
-    from ars_dist.pool import WorkerPool
+    from ars_dist.experiments import report
+    from ars_dist.pool.worker_pool import WorkerPool
 
     _positive(args.workers, "--workers")
     _positive(args.episodes, "--episodes")
@@ -500,7 +502,7 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from ars_dist import bench
+    from ars_dist.experiments import bench
 
     _positive(args.episodes, "--episodes")
     config = config_mod.load(args.config, args.overrides)
@@ -548,7 +550,7 @@ def main(argv: list[str] | None = None) -> int:
         print("interrupted: checkpoints written so far are intact", file=sys.stderr)
         return EXIT_INTERRUPTED
     except Exception as err:  # noqa: BLE001 — the CLI turns any failure into one line and exit 1
-        from ars_dist.pool import TaskFailed
+        from ars_dist.pool.worker_pool import TaskFailed
 
         kind = "" if isinstance(err, TaskFailed) else f"{type(err).__name__}: "
         print(f"error: {kind}{err}", file=sys.stderr)

@@ -9,8 +9,8 @@ import math
 import numpy as np
 import pytest
 
+from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config
-from ars_dist.policy import LinearPolicy
 from workers import demand
 from workers.platoon_env import PlatoonEnv
 from workers.rollouts import run_rollout

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ars_dist import ars
-from ars_dist.policy import LinearPolicy, normalise
-from ars_dist.running_stats import RunningStats
+from ars_dist.algo import ars
+from ars_dist.algo.policy import LinearPolicy, normalise
+from ars_dist.algo.running_stats import RunningStats
 
 
 def _data(seed: int = 1) -> np.ndarray:

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ars_dist.run_files import load_policy, theta_sha256
+from ars_dist.store.run_files import load_policy, theta_sha256
 from tests.helpers import CONFIGS, run_cli
 
 SMALL = ["--set", "ars.iterations=2", "--set", "ars.directions=2", "--set", "ars.top_directions=1",

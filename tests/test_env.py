@@ -146,7 +146,7 @@ def test_signal_program_one_hot_and_remaining_time(make_env) -> None:
 
 
 def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
-    from ars_dist.policy import LinearPolicy
+    from ars_dist.algo.policy import LinearPolicy
     from workers.rollouts import run_rollout
 
     env = make_env()
@@ -165,7 +165,7 @@ def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
 
 
 def test_prewarmed_states_share_the_preload_not_the_episode(make_env) -> None:
-    from ars_dist.policy import LinearPolicy
+    from ars_dist.algo.policy import LinearPolicy
     from workers.rollouts import run_rollout
 
     env = make_env(Config().replace(**{"workers.prewarmed_states": 2}))

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 import yaml
 
-from ars_dist import checkpoints
+from ars_dist.store import checkpoints
 from tests.helpers import CONFIGS, REPO, run_cli
 
 QUICKSTART = str(CONFIGS / "quickstart.yaml")
@@ -267,7 +267,7 @@ def test_a_diverging_update_stops_the_run_keeping_the_last_finite_theta(tmp_path
 
 
 def test_a_sigkilled_drivers_ray_processes_are_gone_within_seconds(tmp_path: Path) -> None:
-    from ars_dist import orphan_reaper
+    from ars_dist.pool import orphan_reaper
 
     proc = _start_long_run(tmp_path, "run")
     ours = {pid: orphan_reaper.start_ticks(pid) for pid in orphan_reaper.descendants(proc.pid)}

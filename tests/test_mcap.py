@@ -11,11 +11,11 @@ import jsonschema
 import pytest
 from mcap.reader import make_reader
 
-from ars_dist import rollout_log
 from ars_dist.config import Config
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir
-from ars_dist.trainer import train
+from ars_dist.experiments.trainer import train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import rollout_log
+from ars_dist.store.run_files import RunDir
 from tests.helpers import run_cli
 
 
@@ -109,7 +109,7 @@ WRITER = """
 import sys
 from pathlib import Path
 from ars_dist.config import Config
-from ars_dist.rollout_log import RolloutLog
+from ars_dist.store.rollout_log import RolloutLog
 log = RolloutLog(Path(sys.argv[1]), Config(), 0)
 info = {"decision_records": [{"sim_time": 200.0 + t, "ego_distance": 500.0 - t, "vehicles": []} for t in range(400)],
         "vehicles": [], "decisions": 400}

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from ars_dist.evaluation import improvement, markdown_table, spread, summarise
+from ars_dist.experiments.evaluation import improvement, markdown_table, spread, summarise
 
 
 def _ep(seed: int, energy: float, delay: float, stops: float, ret: float) -> dict:

@@ -10,10 +10,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ars_dist import evaluation, mlp_policy
+from ars_dist.algo import mlp_policy
+from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config
-from ars_dist.policy import LinearPolicy
-from ars_dist.pool import WorkerPool
+from ars_dist.experiments import evaluation
+from ars_dist.pool.worker_pool import WorkerPool
 from tests.helpers import CONFIGS, run_cli
 
 NAMES = ("x0", "x1")

@@ -16,9 +16,9 @@ from pathlib import Path
 import pytest
 
 from ars_dist.config import load
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir, theta_sha256
-from ars_dist.trainer import train
+from ars_dist.experiments.trainer import train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store.run_files import RunDir, theta_sha256
 from tests.helpers import CONFIGS, REPO
 
 pytestmark = pytest.mark.slow

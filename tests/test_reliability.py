@@ -15,12 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from ars_dist import checkpoints
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir, theta_sha256
-from ars_dist.running_stats import RunningStats
-from ars_dist.trainer import train
+from ars_dist.experiments.trainer import train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import checkpoints
+from ars_dist.store.run_files import RunDir, theta_sha256
 from tests.fault_envs import fault_dir
 from tests.helpers import CONFIGS, run_cli
 
@@ -125,7 +125,7 @@ def test_task_failing_every_attempt_names_what_to_reproduce(ray_local) -> None:
     pool = WorkerPool(config, 1)
     try:
         bad = ("not", "params", "at all")
-        from ars_dist.pool import TaskFailed
+        from ars_dist.pool.worker_pool import TaskFailed
 
         with pytest.raises(TaskFailed) as err:
             pool.map("run_pair", bad, [{"k": 3, "iteration": 7, "env_seed": 1234567, "delta": np.zeros(16)}],
@@ -174,9 +174,9 @@ def test_damaged_checkpoints_fall_back_then_fail_clearly(tmp_path: Path, caplog)
 WRITER = """
 import sys, numpy as np
 from pathlib import Path
-from ars_dist import checkpoints
+from ars_dist.store import checkpoints
 from ars_dist.config import Config
-from ars_dist.running_stats import RunningStats
+from ars_dist.algo.running_stats import RunningStats
 dim = 1_000_000  # big, so that a kill lands mid-write
 stats = RunningStats(4, np.zeros(dim), np.ones(dim))
 for i in range(1, 100000):

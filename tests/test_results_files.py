@@ -11,8 +11,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from ars_dist import results_tables
 from ars_dist.config import canonical_json, from_dict
+from ars_dist.experiments import results_tables
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
@@ -37,7 +37,7 @@ def test_the_readme_has_results_blocks() -> None:
 @pytest.mark.parametrize(("kind", "path", "text"), BLOCKS, ids=[f"{k}:{p}" for k, p, _t in BLOCKS])
 def test_readme_table_matches_its_results_file(kind: str, path: str, text: str) -> None:
     assert text.strip() == results_tables.render(kind, path, REPO).strip(), (
-        f"README block {kind} {path} is stale: run `python -m ars_dist.results_tables README.md`")
+        f"README block {kind} {path} is stale: run `python -m ars_dist.experiments.results_tables README.md`")
 
 
 def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:

@@ -10,9 +10,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from ars_dist import provenance, report, sweep
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir
+from ars_dist.experiments import report, sweep
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import provenance
+from ars_dist.store.run_files import RunDir
 from tests.helpers import run_cli
 
 SWEEP = """

@@ -24,9 +24,10 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist import mlp_policy, provenance
+from ars_dist.algo import mlp_policy
 from ars_dist.config import Config, ConfigError, load
-from ars_dist.run_files import atomic_write_bytes, json_text
+from ars_dist.store import provenance
+from ars_dist.store.run_files import atomic_write_bytes, json_text
 
 ALGOS = ("ppo", "ddpg", "td3")
 

@@ -15,10 +15,10 @@ from typing import Any
 
 import numpy as np
 
+from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
+from ars_dist.algo.policy import LinearPolicy
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, canonical_json, from_dict
-from ars_dist.mlp_policy import MLPPolicy, MLPSpec
-from ars_dist.policy import LinearPolicy
-from ars_dist.running_stats import RunningStats
 from workers.env_factory import resolve
 from workers.rollouts import run_rollout
 
@@ -100,7 +100,7 @@ class RolloutWorker:
         start = time.perf_counter()
         _config, env = self._context(task)
         controller = task["controller"]
-        if task.get("policy") is not None:  # a policy file of another library (see ars_dist.mlp_policy)
+        if task.get("policy") is not None:  # a policy file of another library (see ars_dist.algo.mlp_policy)
             rollout = run_rollout(env, task["seed"], MLPPolicy(MLPSpec.from_arrays(task["policy"], controller)))
         elif controller == "ars":
             if params is None:

@@ -13,8 +13,8 @@ from typing import Any
 
 import numpy as np
 
+from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config, from_dict
-from ars_dist.policy import LinearPolicy
 from workers import demand
 from workers.platoon_env import EGO_ID, PlatoonEnv, depart_speed_arg, hdv_id
 from workers.rollouts import run_rollout

@@ -20,11 +20,12 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist import ars, provenance
+from ars_dist.algo import ars
 from ars_dist.config import Config
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import RunDir
-from ars_dist.trainer import TrainState, run_iteration, train
+from ars_dist.experiments.trainer import TrainState, run_iteration, train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import provenance
+from ars_dist.store.run_files import RunDir
 
 
 def _machine() -> dict[str, Any]:

@@ -21,9 +21,9 @@ from typing import Any
 import numpy as np
 
 from ars_dist import __version__
+from ars_dist.algo.policy import stored_params_problem
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, from_dict
-from ars_dist.policy import stored_params_problem
-from ars_dist.running_stats import RunningStats
 
 log = logging.getLogger(__name__)
 

@@ -2,9 +2,9 @@
 
 A README table sits between `<!-- results: KIND PATH -->` and `<!-- /results -->`; `render(KIND, PATH)`
 rebuilds it from the file, so a test can fail when the README and the results drift apart.
-`python -m ars_dist.results_tables README.md [--write]` prints every block as the files say it should
+`python -m ars_dist.experiments.results_tables README.md [--write]` prints every block as the files say it should
 be (or rewrites them in place);
-`python -m ars_dist.results_tables publish SWEEP_DIR results/NAME` copies a sweep's small files there.
+`python -m ars_dist.experiments.results_tables publish SWEEP_DIR results/NAME` copies a sweep's small files there.
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
-from ars_dist import evaluation
-from ars_dist import sweep as sweep_mod
-from ars_dist.sweep import paired_vs
+from ars_dist.experiments import evaluation
+from ars_dist.experiments import sweep as sweep_mod
+from ars_dist.experiments.sweep import paired_vs
 
 BLOCK = re.compile(r"<!-- results: (\S+) (\S+) -->\n(.*?)<!-- /results -->", re.S)
 PAPER_IDM = {"delay_per_vehicle_s": 57.98, "energy_per_vehicle_wh": 612.42 / 4}  # Table II, 1+3

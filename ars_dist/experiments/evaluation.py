@@ -7,9 +7,9 @@ from typing import Any
 
 import numpy as np
 
+from ars_dist.algo.mlp_policy import MLPSpec
 from ars_dist.config import Config
-from ars_dist.mlp_policy import MLPSpec
-from ars_dist.pool import WorkerPool
+from ars_dist.pool.worker_pool import WorkerPool
 
 VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "scheduled_depart_s", "cross_s")
 

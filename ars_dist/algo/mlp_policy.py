@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ars_dist.run_files import atomic_write_bytes, read_npz
+from ars_dist.store.run_files import atomic_write_bytes, read_npz
 
 FORMAT = "ars-dist-mlp-v1"
 ACTIVATIONS = ("tanh", "relu")

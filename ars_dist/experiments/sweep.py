@@ -25,11 +25,12 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from pydantic import Field as PydanticField
 
-from ars_dist import evaluation, provenance
 from ars_dist.config import NAME_PATTERN, Config, ConfigError, load, read_yaml
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import CONFIG_FILE, RunDir, atomic_write_bytes, json_text
-from ars_dist.trainer import train
+from ars_dist.experiments import evaluation
+from ars_dist.experiments.trainer import train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import provenance
+from ars_dist.store.run_files import CONFIG_FILE, RunDir, atomic_write_bytes, json_text
 
 log = logging.getLogger(__name__)
 SPLITS = ("test", "validation")

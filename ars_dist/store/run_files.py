@@ -13,10 +13,10 @@ from typing import Any
 
 import numpy as np
 
+from ars_dist.algo.policy import stored_params_problem
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
-from ars_dist.policy import stored_params_problem
-from ars_dist.run_lock import is_only_lock
-from ars_dist.running_stats import RunningStats
+from ars_dist.store.run_lock import is_only_lock
 
 CONFIG_FILE = "config.yaml"
 METRICS_FILE = "metrics.jsonl"
@@ -116,7 +116,7 @@ def load_policy(path: Path) -> PolicySnapshot:
             config=from_dict(json.loads(str(arrays["config_json"]))), observation_names=names,
         )
     except KeyError as err:
-        if "format" in arrays:  # an MLP policy file of another library (ars_dist.mlp_policy)
+        if "format" in arrays:  # an MLP policy file of another library (ars_dist.algo.mlp_policy)
             raise RunFileError(f"{path} is an MLP policy file: evaluate it with --policy LABEL={path}") from None
         raise RunFileError(f"{path} is not an ars-dist policy file (missing {err})") from None
     except ConfigError as err:
@@ -127,7 +127,7 @@ def load_policy(path: Path) -> PolicySnapshot:
 
 def load_snapshot(target: Path) -> PolicySnapshot:
     """A run directory, a policy .npz or a checkpoint directory → its policy."""
-    from ars_dist import checkpoints
+    from ars_dist.store import checkpoints
 
     if target.is_dir() and (target / checkpoints.MANIFEST_FILE).exists():
         try:

@@ -6,7 +6,7 @@ death does not take it along) with the PIDs and start times of the processes the
 the driver's PID is gone it sends SIGTERM, then SIGKILL, to those still running — only those, checked
 by start time so that a reused PID is never touched.
 
-Run as: python -m ars_dist.orphan_reaper DRIVER_PID:START_TICKS PID:START_TICKS ...
+Run as: python -m ars_dist.pool.orphan_reaper DRIVER_PID:START_TICKS PID:START_TICKS ...
 """
 
 from __future__ import annotations

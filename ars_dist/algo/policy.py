@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ars_dist.running_stats import MIN_STD
+from ars_dist.algo.running_stats import MIN_STD
 
 
 def normalise(x: np.ndarray, mean: np.ndarray, std: np.ndarray) -> np.ndarray:

@@ -118,14 +118,14 @@ _local_session_dir: Path | None = None
 def _start_orphan_reaper() -> None:
     """A watchdog that stops this driver's local Ray processes if the driver dies without stopping
     them (SIGKILL): see orphan_reaper. Linux only (it reads /proc)."""
-    from ars_dist import orphan_reaper
+    from ars_dist.pool import orphan_reaper
 
     me = os.getpid()
     mine = orphan_reaper.start_ticks(me)
     if mine is None:
         return
     ours = [f"{pid}:{t}" for pid in orphan_reaper.descendants(me) if (t := orphan_reaper.start_ticks(pid))]
-    subprocess.Popen([sys.executable, "-m", "ars_dist.orphan_reaper", f"{me}:{mine}", *ours],
+    subprocess.Popen([sys.executable, "-m", "ars_dist.pool.orphan_reaper", f"{me}:{mine}", *ours],
                      start_new_session=True, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
                      stderr=subprocess.DEVNULL, close_fds=True)
 

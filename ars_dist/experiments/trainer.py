@@ -15,11 +15,13 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist import ars, checkpoints, evaluation, rollout_log
+from ars_dist.algo import ars
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import PolicySnapshot, RunDir
-from ars_dist.running_stats import RunningStats
+from ars_dist.experiments import evaluation
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import checkpoints, rollout_log
+from ars_dist.store.run_files import PolicySnapshot, RunDir
 
 logger = logging.getLogger(__name__)
 

@@ -13,9 +13,9 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist import evaluation
-from ars_dist.pool import WorkerPool
-from ars_dist.run_files import METRICS_FILE, PolicySnapshot, load_snapshot
+from ars_dist.experiments import evaluation
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, load_snapshot
 
 SMOOTHING = 0.8  # the paper's R_k ← 0.8 R_{k−1} + 0.2 R_k
 FIG_DPI = 100
