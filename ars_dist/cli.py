@@ -21,7 +21,7 @@ from ars_dist.store.checkpoints import CheckpointError
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 KNOWN_CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
 # Env factories that ship with ars-dist: a run folder naming any other is someone's code (trust rule).
-BUILTIN_ENVS = ("default", "workers.toy_env:make")
+BUILTIN_ENVS = ("default", "ars_workers.examples.toy_env:make", "workers.toy_env:make")
 TRUST_HELP = "import the workers.env a run folder names even if it is not built in (only for folders you trust)"
 DRY_RUN_HELP = "check every input (config, paths, address) and print what would run; start and write nothing"
 EXIT_INTERRUPTED, EXIT_TERMINATED = 130, 143
@@ -91,7 +91,8 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--workers", type=int, default=2)
     rp.add_argument("--trust", action="store_true", help=TRUST_HELP)
     rp.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR",
-                    help="a workers.drl_baseline run to draw next to a run's learning curve (paper Fig. 5)")
+                    help="a deep-RL baseline run (ars_workers.examples.drl_baseline) to draw next to a run's "
+                         "learning curve (paper Fig. 5)")
 
     b = sub.add_parser("bench", help="performance ratios, measured side by side (a few minutes)")
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
@@ -113,7 +114,7 @@ def _positive(value: int | None, name: str) -> None:
 
 
 def _check_env_factory(config: config_mod.Config) -> None:
-    from workers.env_factory import EnvFactoryError, resolve
+    from ars_workers.env_factory import EnvFactoryError, resolve
 
     try:
         resolve(config.workers.env)
@@ -484,7 +485,7 @@ def cmd_report(args: argparse.Namespace) -> int:
     for item in args.compare:
         label, sep, folder = item.partition("=")
         if not sep or not label or not (Path(folder) / "curve.jsonl").is_file():
-            raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a workers.drl_baseline run), "
+            raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a drl_baseline run), "
                            f"got '{item}'")
         compare[label] = Path(folder)
     if compare and is_sweep:

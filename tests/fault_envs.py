@@ -11,8 +11,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from workers.platoon_env import PlatoonEnv
-from workers.toy_env import ToyLinearEnv
+from ars_workers.examples.toy_env import ToyLinearEnv
+from ars_workers.platoon.env import PlatoonEnv
 
 
 def fault_dir(name: str) -> Path:

@@ -6,10 +6,10 @@ import math
 
 import numpy as np
 import pytest
+from ars_workers.platoon import scenario as scenario_mod
+from ars_workers.platoon.env import PlatoonEnv, observation_names
 
 from ars_dist.config import Config
-from workers import scenario as scenario_mod
-from workers.platoon_env import PlatoonEnv, observation_names
 
 
 @pytest.fixture
@@ -146,8 +146,9 @@ def test_signal_program_one_hot_and_remaining_time(make_env) -> None:
 
 
 def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
+    from ars_workers.rollouts import run_rollout
+
     from ars_dist.algo.policy import LinearPolicy
-    from workers.rollouts import run_rollout
 
     env = make_env()
     rng = np.random.default_rng(0)
@@ -165,8 +166,9 @@ def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
 
 
 def test_prewarmed_states_share_the_preload_not_the_episode(make_env) -> None:
+    from ars_workers.rollouts import run_rollout
+
     from ars_dist.algo.policy import LinearPolicy
-    from workers.rollouts import run_rollout
 
     env = make_env(Config().replace(**{"workers.prewarmed_states": 2}))
     policy = LinearPolicy(np.full(20, 0.05), np.zeros(20), np.ones(20))

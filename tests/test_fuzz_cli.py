@@ -43,8 +43,8 @@ VALUES = st.one_of(
     st.text(max_size=12),
     st.lists(st.floats(allow_nan=True), max_size=3).map(json.dumps),
 )
-ENVS = st.sampled_from(["default", "workers.toy_env:make", "no_such_module_xyz:make", "nocolon",
-                        "workers.toy_env:NOPE", ""])
+ENVS = st.sampled_from(["default", "ars_workers.examples.toy_env:make", "no_such_module_xyz:make", "nocolon",
+                        "ars_workers.examples.toy_env:NOPE", ""])
 
 
 def _run(argv: list[str]) -> tuple[int, str, list[str]]:

@@ -1,7 +1,7 @@
 """Hostile input (issue 17): every bad input is exit 2 with one line and nothing written; one writer
 per folder; fail-fast addresses; a run folder's code is not imported unless trusted; SIGTERM is clean.
 
-The runs here use the toy env (`workers.toy_env:make`) through the real CLI and a real local Ray: the
+The runs here use the toy env (`ars_workers.examples.toy_env:make`) through the real CLI and a real local Ray: the
 properties are the driver's, not the platoon scenario's, and a toy iteration takes milliseconds."""
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ from ars_dist.store import checkpoints
 from tests.helpers import CONFIGS, REPO, run_cli
 
 QUICKSTART = str(CONFIGS / "quickstart.yaml")
-TOY = {"name": "toy", "workers": {"env": "workers.toy_env:make", "count": 2},
+TOY = {"name": "toy", "workers": {"env": "ars_workers.examples.toy_env:make", "count": 2},
        "ars": {"iterations": 4, "directions": 4, "top_directions": 2, "step_size": 0.02, "noise": 0.2},
        "eval": {"every": 0, "episodes": 1}, "logging": {"mcap": "none"}, "checkpoint": {"every": 1, "keep": 3}}
 

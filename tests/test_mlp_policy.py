@@ -117,7 +117,7 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
 @pytest.mark.parametrize("algo", ["ppo", "td3"])
 def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str) -> None:
     pytest.importorskip("stable_baselines3")
-    from workers import drl_baseline
+    from ars_workers.examples import drl_baseline
 
     out = tmp_path / algo
     code = drl_baseline.main([str(CONFIGS / "quickstart.yaml"), "--set", "scenario.platoon.hdvs=1", "--algo", algo,

@@ -17,6 +17,7 @@ from ars_dist.experiments import results_tables
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
 BLOCKS = results_tables.blocks(README)
+DRL_MODULES = ("ars_workers.examples.drl_baseline", "workers.drl_baseline")
 
 
 def _provenances(sweeps: bool = True) -> list[Path]:
@@ -65,7 +66,8 @@ def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     doc = json.loads(path.read_text())
     prov = doc["provenance"]
     assert prov["commit"] and _commit_exists(prov["commit"])
-    if prov["command"][:3] == ["python", "-m", "workers.drl_baseline"]:  # a deep-RL baseline's training.json
+    # a deep-RL baseline's training.json (the module's name before the package layout was workers.drl_baseline)
+    if prov["command"][:2] == ["python", "-m"] and prov["command"][2] in DRL_MODULES:
         from_dict(doc["config"])
         assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
         return

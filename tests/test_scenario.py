@@ -7,11 +7,11 @@ import sys
 from pathlib import Path
 
 import pytest
+from ars_workers.platoon import scenario as scenario_mod
 
 from ars_dist.config import Config
-from workers import scenario as scenario_mod
 
-BUILD = "import sys; from ars_dist.config import Config; from workers.scenario import build; " \
+BUILD = "import sys; from ars_dist.config import Config; from ars_workers.platoon.scenario import build; " \
         "print(build(Config().scenario, sys.argv[1]).directory)"
 
 
@@ -37,14 +37,14 @@ def test_cache_key_follows_the_scenario() -> None:
 def test_generated_demand_and_vehicle_types(tmp_path: Path) -> None:
     files = scenario_mod.build(Config().scenario, tmp_path)
     text = files.routes.read_text()
-    assert text.count("<flow ") == 0  # background vehicles are drawn per episode (workers/demand.py)
+    assert text.count("<flow ") == 0  # background vehicles are drawn per episode (workers/platoon/demand.py)
     assert text.count("<route ") == 12
     assert text.count('emissionClass="Energy/unknown"') == 4
     assert '<param key="airDragCoefficient" value="0.6" />' in text
 
 
 def test_truncated_network_names_the_file_and_what_sumo_said(tmp_path: Path) -> None:
-    from workers.platoon_env import PlatoonEnv
+    from ars_workers.platoon.env import PlatoonEnv
 
     files = scenario_mod.build(Config().scenario, tmp_path)
     files.net.write_text(files.net.read_text()[:5000])
@@ -56,7 +56,7 @@ def test_truncated_network_names_the_file_and_what_sumo_said(tmp_path: Path) -> 
 
 
 def test_file_that_crashes_sumo_is_caught_before_libsumo(tmp_path: Path) -> None:
-    from workers.platoon_env import PlatoonEnv
+    from ars_workers.platoon.env import PlatoonEnv
 
     files = scenario_mod.build(Config().scenario, tmp_path)
     # a signal state shorter than the junction's 12 links makes SUMO 1.28 segfault while loading

@@ -80,7 +80,7 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
         width, height = _png_size(page.parent / name)
         assert width >= 600 and height >= 300
     run_dir = out / "cells" / "seed=0" / "run"
-    drl = out.parent / "ppo"  # a deep-RL run's learning curve, in workers.drl_baseline's format
+    drl = out.parent / "ppo"  # a deep-RL run's learning curve, in ars_workers.examples.drl_baseline's format
     drl.mkdir()
     (drl / "curve.jsonl").write_text("".join(json.dumps(
         {"env_steps": 100 * i, "train_wall_s": 1.5 * i, "episodes": i, "train_return_last10": -3000.0,

@@ -6,13 +6,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from ars_workers.examples import toy_env
 
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store.run_files import RunDir, inspect, theta_sha256
-from workers import toy_env
 
 # Small but real: the paper's scenario with a 1+1 platoon, 2 directions, 3 iterations.
 SMALL = {
@@ -49,7 +49,7 @@ def test_theta_is_bit_identical_whatever_the_worker_count(ray_local, tmp_path: P
 
 def test_toy_env_reaches_its_known_optimum(ray_local, tmp_path: Path) -> None:
     config = Config().replace(**{
-        "workers.env": "workers.toy_env:make", "ars.iterations": 200, "ars.directions": 8,
+        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 200, "ars.directions": 8,
         "ars.top_directions": 8, "ars.step_size": 0.05, "ars.noise": 0.02, "eval.every": 0, "eval.episodes": 4,
     })
     pool = WorkerPool(config, 2)

@@ -6,7 +6,11 @@ import importlib
 from collections.abc import Callable
 from typing import Any
 
-DEFAULT_ENV = "workers.platoon_env:PlatoonEnv"
+DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
+# Names from before the package layout (the worker side was installed as `workers`): configs and run
+# folders written then still resolve.
+RENAMED = {"workers.toy_env:make": "ars_workers.examples.toy_env:make",
+           "workers.platoon_env:PlatoonEnv": DEFAULT_ENV}
 
 
 class EnvFactoryError(ValueError):
@@ -14,7 +18,7 @@ class EnvFactoryError(ValueError):
 
 
 def resolve(spec: str) -> Callable[[Any], Any]:
-    spec = DEFAULT_ENV if spec == "default" else spec
+    spec = DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)
     module_name, _, attr = spec.partition(":")
     try:
         module = importlib.import_module(module_name)

@@ -14,13 +14,13 @@ import time
 from typing import Any
 
 import numpy as np
+from ars_workers.env_factory import resolve
+from ars_workers.rollouts import run_rollout
 
 from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, canonical_json, from_dict
-from workers.env_factory import resolve
-from workers.rollouts import run_rollout
 
 CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
 Params = tuple[np.ndarray, np.ndarray, np.ndarray]  # θ, observation mean, observation std

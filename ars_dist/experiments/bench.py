@@ -47,8 +47,7 @@ def _train_rows(config: Config, pool: WorkerPool, root: Path, name: str) -> list
 def run(config: Config, episodes: int = 6, iterations: int = 3, growth: bool = False) -> dict[str, Any]:
     """All measurements on a local 2-CPU Ray (started by the caller)."""
     import ray
-
-    from workers.sim_bench import SimBench
+    from ars_workers.benchmarks.sim_bench import SimBench
 
     seeds = list(range(config.eval.seeds_from, config.eval.seeds_from + episodes))
     out: dict[str, Any] = {"machine": _machine(), "config": config.name, "directions": config.ars.directions}

@@ -217,7 +217,7 @@ def _ars_curve(run_dir: Path) -> tuple[list[int], list[float], list[float]]:
 
 
 def _drl_curve(folder: Path) -> tuple[list[int], list[float], list[float]]:
-    """The same from a `workers.drl_baseline` run's curve.jsonl."""
+    """The same from a `ars_workers.examples.drl_baseline` run's curve.jsonl."""
     steps, walls, values = [], [], []
     for line in (folder / "curve.jsonl").read_text().splitlines():
         row = json.loads(line)
@@ -250,7 +250,7 @@ def learning_curves(ars_run: Path, others: dict[str, Path], path: Path) -> None:
 
 def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict[str, Path] | None = None) -> Path:
     """Figures and page for one run; the episodes it needs run on `pool` (the caller owns it).
-    `compare`: deep-RL runs (label → workers.drl_baseline folder) for the learning-curve figure."""
+    `compare`: deep-RL runs (label → ars_workers.examples.drl_baseline folder) for the learning-curve figure."""
     out = run_dir / "report"
     out.mkdir(exist_ok=True)
     snap = load_snapshot(run_dir)

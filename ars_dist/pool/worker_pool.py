@@ -70,8 +70,7 @@ def _one_line(err: BaseException) -> str:
 class WorkerPool:
     def __init__(self, config: Config, count: int, spread: bool = False):
         import ray
-
-        from workers.rollout_worker import RolloutWorker
+        from ars_workers.rollout_worker import RolloutWorker
 
         self.config = config
         # Ray restarts a dead actor (libsumo crash, OOM kill, lost node); we re-issue its tasks.

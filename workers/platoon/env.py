@@ -17,12 +17,12 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from ars_workers.platoon import demand, glosa
+from ars_workers.platoon import scenario as scenario_mod
+from ars_workers.platoon.idm import idm_acceleration
+from ars_workers.platoon.sumo_home import binary, ensure_sumo_home
 
 from ars_dist.config import Config
-from workers import demand, glosa
-from workers import scenario as scenario_mod
-from workers.idm import idm_acceleration
-from workers.sumo_home import binary, ensure_sumo_home
 
 EGO_ID = "cav"
 STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped

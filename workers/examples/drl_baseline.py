@@ -3,7 +3,7 @@ through the gymnasium adapter, with a learning curve, then exported as an ars-di
 `ars-dist eval --policy` compares them with ARS, IDM and GLOSA on the same held-out seeds.
 
     pip install -e '.[ppo]'
-    python -m workers.drl_baseline configs/quickstart.yaml --algo td3 --timesteps 375000 --out runs/td3
+    python -m ars_workers.examples.drl_baseline configs/quickstart.yaml --algo td3 --timesteps 375000 --out runs/td3
     ars-dist eval runs/quickstart --policy td3=runs/td3/policy.npz --controllers ars,idm,glosa --episodes 25
 
 Tuning is on the validation seeds only: every `--eval-every` environment steps the deterministic policy
@@ -30,6 +30,7 @@ from ars_dist.store import provenance
 from ars_dist.store.run_files import atomic_write_bytes, json_text
 
 ALGOS = ("ppo", "ddpg", "td3")
+MODULE = "ars_workers.examples.drl_baseline"
 
 
 def export_actor(model: Any, vec_normalize: Any, observation_names: list[str], label: str) -> mlp_policy.MLPSpec:
@@ -114,7 +115,7 @@ def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: floa
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(prog="python -m workers.drl_baseline", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(prog=f"python -m {MODULE}", description=__doc__.split("\n\n")[0])
     p.add_argument("config", type=Path)
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--algo", choices=ALGOS, default="ppo")
@@ -151,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError as err:
         print(f"error: {err.name} is missing: pip install -e '.[ppo]'", file=sys.stderr)
         return 2
-    from workers.gym_env import PlatoonGymEnv
+    from ars_workers.gym_env import PlatoonGymEnv
 
     torch.set_num_threads(1)  # a small MLP: threads only fight the simulation for the cores
     args.out.mkdir(parents=True, exist_ok=True)
@@ -210,7 +211,7 @@ def main(argv: list[str] | None = None) -> int:
                "final_validation": evaluate(model, vec, eval_env, seeds),
                "export_max_abs_diff": worst, "policy": str(policy_path), "config_sha256": config.sha256(),
                "config": config.to_dict(),
-               "provenance": provenance.collect(["python", "-m", "workers.drl_baseline", *(argv or sys.argv[1:])],
+               "provenance": provenance.collect(["python", "-m", MODULE, *(argv or sys.argv[1:])],
                                                 time.perf_counter() - started, {"config": config.sha256()})}
     atomic_write_bytes(args.out / "training.json", json_text(summary, indent=1).encode())
     train_env.close()

@@ -16,8 +16,9 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+from ars_workers.platoon.sumo_home import binary
+
 from ars_dist.config import Scenario, canonical_json
-from workers.sumo_home import binary
 
 BUILDER_VERSION = 4  # bump when the generated files change for the same config
 SUMO_VERSION = "1.28.0"
@@ -274,7 +275,7 @@ def _write_routes(scenario: Scenario, path: Path) -> None:
     for arm in APPROACHES:
         for target in TURNS[arm].values():
             ET.SubElement(root, "route", id=f"r_{arm}_{target}", edges=f"{approach_edge(arm)} {exit_edge(target)}")
-    # Background vehicles are not in this file: workers/demand.py draws them per episode seed.
+    # Background vehicles are not in this file: workers/platoon/demand.py draws them per episode seed.
     _write_xml(root, path)
 
 

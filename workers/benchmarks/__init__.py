@@ -1,0 +1,1 @@
+"""Simulator-side benchmarks (libsumo vs a TraCI loop), called by `ars-dist bench`."""
