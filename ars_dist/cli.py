@@ -10,7 +10,7 @@ import signal
 import sys
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from ars_dist import config as config_mod
 from ars_dist.experiments import evaluation
@@ -32,7 +32,7 @@ class BadInput(Exception):
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # one line, exit 2, like every other bad input
+    def error(self, message: str) -> NoReturn:  # one line, exit 2, like every other bad input
         raise BadInput(f"{self.prog}: {message}")
 
 
@@ -221,7 +221,8 @@ def _resume_target(args: argparse.Namespace):
     if changes and not args.force:
         key, old, new = changes[0]
         more = f" and {len(changes) - 1} more" if len(changes) > 1 else ""
-        raise BadInput(f"{source} differs from checkpoint {ckpt.path.name} at {key} ({old!r} → {new!r}){more}; "
+        name = ckpt.path.name if ckpt.path is not None else "?"
+        raise BadInput(f"{source} differs from checkpoint {name} at {key} ({old!r} → {new!r}){more}; "
                        "pass --force to resume with it (the change is recorded in metrics.jsonl)")
     return config, ckpt, changes
 
@@ -330,6 +331,7 @@ def _eval_seeds(args: argparse.Namespace, config: config_mod.Config) -> list[int
 def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any]:
     """`--policy LABEL=FILE` → {label: MLPSpec}, each file read and checked before any Ray start."""
     from ars_dist.algo import mlp_policy
+    from ars_dist.store import mlp_files
 
     external: dict[str, Any] = {}
     for item in policies:
@@ -340,7 +342,7 @@ def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any
             raise BadInput(f"--policy: label '{label}' must be new (not {', '.join(KNOWN_CONTROLLERS)}) and match "
                            f"{mlp_policy.LABEL_PATTERN.pattern}")
         try:
-            external[label] = mlp_policy.load(Path(file))
+            external[label] = mlp_files.load(Path(file))
         except mlp_policy.MLPFileError as err:
             raise BadInput(str(err)) from None
     for c in controllers:

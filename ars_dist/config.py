@@ -31,7 +31,8 @@ class _Section(BaseModel):
     @classmethod
     def _no_bool_for_numbers(cls, value: Any, info: ValidationInfo) -> Any:
         # YAML's true/false would otherwise pass as 1/0 for an int or float key
-        if isinstance(value, bool) and cls.model_fields[info.field_name].annotation is not bool:
+        field = cls.model_fields.get(info.field_name or "")
+        if isinstance(value, bool) and field is not None and field.annotation is not bool:
             raise ValueError(f"expected a number, got {str(value).lower()}")
         return value
 

@@ -15,6 +15,7 @@ from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
 from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import mlp_files
 from tests.helpers import CONFIGS, run_cli
 
 NAMES = ("x0", "x1")
@@ -40,22 +41,22 @@ def test_forward_pass_by_hand() -> None:
 
 def test_file_round_trip_and_checks(tmp_path: Path) -> None:
     path = tmp_path / "p.npz"
-    mlp_policy.save(path, _spec())
-    back = mlp_policy.load(path)
+    mlp_files.save(path, _spec())
+    back = mlp_files.load(path)
     assert back.label == "ppo" and back.observation_names == NAMES and back.obs_clip == 1.5
     assert all(np.array_equal(a, b) for a, b in zip(back.weights, _spec().weights, strict=True))
 
     bad_shape = _spec(weights=(np.zeros((2, 3)), np.zeros((1, 2))))
     with pytest.raises(mlp_policy.MLPFileError, match=r"layer 0 has W\(2, 3\) and b\(2,\); expected W\(out, 2\)"):
-        mlp_policy.save(tmp_path / "bad.npz", bad_shape)
+        mlp_files.save(tmp_path / "bad.npz", bad_shape)
     assert not (tmp_path / "bad.npz").exists()
     with pytest.raises(mlp_policy.MLPFileError, match="the last layer has 2 outputs"):
-        mlp_policy.save(path, _spec(weights=(np.zeros((2, 2)),), biases=(np.zeros(2),)))
+        mlp_files.save(path, _spec(weights=(np.zeros((2, 2)),), biases=(np.zeros(2),)))
     with pytest.raises(mlp_policy.MLPFileError, match="obs_std > 0"):
-        mlp_policy.save(path, _spec(obs_std=np.array([1.0, 0.0])))
+        mlp_files.save(path, _spec(obs_std=np.array([1.0, 0.0])))
     np.savez(tmp_path / "theta.npz", theta=np.zeros(3))
     with pytest.raises(mlp_policy.MLPFileError, match=r"theta.npz: missing 'format'"):
-        mlp_policy.load(tmp_path / "theta.npz")
+        mlp_files.load(tmp_path / "theta.npz")
 
 
 def test_eval_of_an_mlp_equal_to_the_linear_policy(ray_local) -> None:
@@ -95,7 +96,7 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
     out = run_cli("eval", config, "--policy", f"ppo={tmp_path / 'missing.npz'}")
     assert out.returncode == 2 and "cannot read MLP policy file" in out.stderr and "missing.npz" in out.stderr
     small = tmp_path / "small.npz"
-    mlp_policy.save(small, _spec())
+    mlp_files.save(small, _spec())
     out = run_cli("eval", str(small))
     assert out.returncode == 2 and out.stderr.strip().endswith(f"evaluate it with --policy LABEL={small}")
     out = run_cli("eval", config, "--controllers", "idm,dqn")
@@ -104,7 +105,7 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
     names = tuple(f"s{i}" for i in range(16))
     spec = mlp_policy.MLPSpec((np.zeros((1, 16)),), (np.zeros(1),), "tanh", np.zeros(16), np.ones(16), 0.0,
                               names, "ppo")
-    mlp_policy.save(tmp_path / "p.npz", spec)
+    mlp_files.save(tmp_path / "p.npz", spec)
     json_out = tmp_path / "eval.json"
     out = run_cli("eval", config, "--policy", f"ppo={tmp_path / 'p.npz'}", "--episodes", "1", "--workers", "1",
                   "--json", str(json_out))
@@ -128,7 +129,7 @@ def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str) -> Non
     assert summary["export_max_abs_diff"] < 1e-4  # the numpy forward pass is SB3's deterministic action
     curve = [json.loads(line) for line in (out / "curve.jsonl").read_text().splitlines()]
     assert [row["env_steps"] for row in curve][:2] == [300, 600] and curve[0]["validation"]["episodes"] == 1
-    spec = mlp_policy.load(out / "policy.npz")
+    spec = mlp_files.load(out / "policy.npz")
     assert spec.label == algo and len(spec.observation_names) == 16 and spec.obs_clip == 10.0
     if algo == "ppo":
         assert spec.activation == "tanh" and spec.output == "linear"

@@ -17,15 +17,11 @@ The env clips the output to [a_min, a_max], as it does for ARS's.
 
 from __future__ import annotations
 
-import io
 import math
 import re
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
-
-from ars_dist.store.run_files import atomic_write_bytes, read_npz
 
 FORMAT = "ars-dist-mlp-v1"
 ACTIVATIONS = ("tanh", "relu")
@@ -134,18 +130,3 @@ class MLPPolicy:
         if s.output == "tanh":
             a = s.output_low + 0.5 * (math.tanh(a) + 1.0) * (s.output_high - s.output_low)
         return a if math.isfinite(a) else -math.inf
-
-
-def save(path: Path, spec: MLPSpec) -> None:
-    spec._check(str(path))
-    buffer = io.BytesIO()
-    np.savez(buffer, **spec.to_arrays())
-    atomic_write_bytes(path, buffer.getvalue())
-
-
-def load(path: Path) -> MLPSpec:
-    try:
-        arrays = read_npz(path)
-    except (OSError, ValueError) as err:
-        raise MLPFileError(f"cannot read MLP policy file {path}: {err}") from None
-    return MLPSpec.from_arrays(arrays, str(path))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import numpy as np
 
@@ -35,7 +36,8 @@ def stored_params_problem(theta: np.ndarray, stats_arrays: dict[str, np.ndarray]
 
     A file can hold arrays of any shape or dtype; checked here so a bad one is refused when read, not
     after a worker has failed on it three times."""
-    arrays = {"theta": theta, "obs_mean": stats_arrays.get("obs_mean"), "obs_m2": stats_arrays.get("obs_m2")}
+    arrays: dict[str, Any] = {"theta": theta, "obs_mean": stats_arrays.get("obs_mean"),
+                              "obs_m2": stats_arrays.get("obs_m2")}
     for name, array in arrays.items():
         if not isinstance(array, np.ndarray) or array.dtype.kind != "f" or array.shape != (dim,):
             shape = getattr(array, "shape", None)

@@ -87,8 +87,9 @@ def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
         e_mean, e_ci = d[f"{a}_minus_{b}_energy_wh"], d[f"{a}_minus_{b}_energy_wh_ci95"] or 0.0
         s_mean, s_ci = d[f"{a}_minus_{b}_delay_s"], d[f"{a}_minus_{b}_delay_s_ci95"] or 0.0
         # b dominates a when it is better on both energy and delay beyond the paired 95 % CI
-        dominated = e_mean is not None and e_mean - e_ci > 0 and s_mean - s_ci > 0
-        verdict = ("yes" if ret >= 0 else ("within CI" if ret + ret_ci >= 0 else "no")) + (
+        dominated = e_mean is not None and s_mean is not None and e_mean - e_ci > 0 and s_mean - s_ci > 0
+        verdict = ("yes" if ret is not None and ret >= 0 else
+                   ("within CI" if ret is not None and ret + ret_ci >= 0 else "no")) + (
             f", dominated by {b}" if dominated else "")
         cut = f"{ra.get('cut_episodes', 0)}/{rb.get('cut_episodes', 0)}"
         lines.append(
@@ -110,7 +111,7 @@ def sweep_table(path: Path) -> str:
     doc = _load(path)
     cells = doc["cells"]
     controllers = [c for c in ("ars", "idm", "glosa") if cells and c in cells[0]["controllers"]]
-    spec = SimpleNamespace(name=doc["sweep"], controllers=controllers,
+    spec: Any = SimpleNamespace(name=doc["sweep"], controllers=controllers,
                            split=cells[0].get("split", "test") if cells else "test")
     text = sweep_mod.markdown(spec, sweep_mod.table_rows(spec, cells))
     return text.split("\n", 2)[-1]  # without the "# Sweep NAME" heading

@@ -71,7 +71,7 @@ def watch(driver: tuple[int, int], processes: dict[int, int]) -> None:
 
 
 def main(argv: list[str]) -> int:
-    pairs = [tuple(int(x) for x in item.split(":")) for item in argv]
+    pairs = [(int(pid), int(pgid)) for pid, pgid in (item.split(":") for item in argv)]
     watch(pairs[0], dict(pairs[1:]))
     return 0
 

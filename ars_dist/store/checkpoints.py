@@ -89,7 +89,8 @@ def save(run_dir: Path, ckpt: Checkpoint, keep: int) -> Path:
     tmp.mkdir()
     buffer = io.BytesIO()
     best = {f"best_{k}": v for k, v in ckpt.best_stats.to_arrays().items()}
-    np.savez(buffer, theta=ckpt.theta, best_theta=ckpt.best_theta, **ckpt.stats.to_arrays(), **best)
+    arrays: dict[str, Any] = {"theta": ckpt.theta, "best_theta": ckpt.best_theta, **ckpt.stats.to_arrays(), **best}
+    np.savez(buffer, **arrays)
     files = {
         STATE_FILE: buffer.getvalue(),
         META_FILE: json.dumps({

@@ -81,11 +81,12 @@ def save_policy(path: Path, snap: PolicySnapshot) -> None:
 
     mean, std = snap.stats.mean_std()
     buffer = io.BytesIO()
-    np.savez(
-        buffer, theta=snap.theta, obs_std=std, obs_mean_used=mean, iteration=np.array(snap.iteration),
-        config_json=np.array(json.dumps(snap.config.to_dict())),
-        observation_names=np.array(snap.observation_names), **snap.stats.to_arrays(),
-    )
+    arrays: dict[str, Any] = {
+        "theta": snap.theta, "obs_std": std, "obs_mean_used": mean, "iteration": np.array(snap.iteration),
+        "config_json": np.array(json.dumps(snap.config.to_dict())),
+        "observation_names": np.array(snap.observation_names), **snap.stats.to_arrays(),
+    }
+    np.savez(buffer, **arrays)
     atomic_write_bytes(path, buffer.getvalue())
 
 

@@ -26,7 +26,7 @@ import numpy as np
 
 from ars_dist.algo import mlp_policy
 from ars_dist.config import Config, ConfigError, load
-from ars_dist.store import provenance
+from ars_dist.store import mlp_files, provenance
 from ars_dist.store.run_files import atomic_write_bytes, json_text
 
 ALGOS = ("ppo", "ddpg", "td3")
@@ -158,7 +158,8 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     train_env, eval_env = PlatoonGymEnv(config), PlatoonGymEnv(config)
-    vec = VecNormalize(DummyVecEnv([lambda: Monitor(train_env)]), norm_obs=True, norm_reward=True, clip_obs=10.0,
+    monitor = Monitor(train_env)
+    vec = VecNormalize(DummyVecEnv([lambda: monitor]), norm_obs=True, norm_reward=True, clip_obs=10.0,
                        gamma=args.gamma)
     vec.seed(config.seed)
     model = build(args.algo, vec, config, args.gamma, args.learning_rate)
@@ -183,7 +184,7 @@ def main(argv: list[str] | None = None) -> int:
             if self.num_timesteps >= self.next:
                 self.next += args.eval_every
                 train_wall[0] += time.perf_counter() - self.last
-                returns = vec.venv.envs[0].get_episode_rewards()
+                returns = monitor.get_episode_rewards()
                 vec.training = False
                 row = {"env_steps": self.num_timesteps, "train_wall_s": round(train_wall[0], 2),
                        "episodes": len(returns),
@@ -203,8 +204,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: the exported actor differs from SB3's by {worst:.2e}; no policy written", file=sys.stderr)
         return 1
     policy_path = args.out / "policy.npz"
-    mlp_policy.save(policy_path, spec)
-    returns = vec.venv.envs[0].get_episode_rewards()  # the Monitor's: raw, not normalised, returns
+    mlp_files.save(policy_path, spec)
+    returns = monitor.get_episode_rewards()  # the Monitor's: raw, not normalised, returns
     summary = {"algo": args.algo, "label": label, "timesteps": args.timesteps, "gamma": args.gamma,
                "learning_rate": args.learning_rate, "episodes": len(returns),
                "last_10_returns_mean": float(np.mean(returns[-10:])) if returns else None,

@@ -26,6 +26,7 @@ class ToyLinearEnv:
         self._t = 0
 
     def _draw(self) -> np.ndarray:
+        assert self._rng is not None, "reset() draws the first state"
         self._x = OFFSETS + SCALES * self._rng.standard_normal(len(WEIGHTS))
         return self._x.copy()
 

@@ -283,9 +283,15 @@ class PlatoonEnv:
         )
         self._ego_crossed = False
         self._ego_arrived = False
-        while self._ep.vehicles[0].depart is None and not self._ep.ended_by:
+        while self._current().vehicles[0].depart is None and not self._current().ended_by:
             self._sim_step(math.inf)
         return self._observe()
+
+    def _current(self) -> _Episode:
+        """The episode reset() started (the simulation-side helpers run only inside one)."""
+        if self._ep is None:
+            raise RuntimeError("no episode: call reset() first")
+        return self._ep
 
     def step(self, action: float) -> tuple[np.ndarray, float, bool, dict[str, Any]]:
         """Hold ã = `action` (clipped to [a_min, a_max]) for one decision interval."""
@@ -346,7 +352,7 @@ class PlatoonEnv:
     def _glosa_action(self) -> float:
         """IDM acceleration towards the GLOSA advisory speed (held for the decision interval)."""
         sim = self._sim
-        if self._ego_crossed or not self._ep.vehicles[0].active:
+        if self._ego_crossed or not self._current().vehicles[0].active:
             return math.inf
         sig = self.config.scenario.signal
         d = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
@@ -359,7 +365,7 @@ class PlatoonEnv:
 
     def _decision_record(self, obs: np.ndarray, a_tilde: float, reward: float) -> dict[str, Any]:
         """What the MCAP step channel carries, taken from the observation just made."""
-        ep = self._ep
+        ep = self._current()
         ego = ep.vehicles[0]
         applied = self._sim.vehicle.getAcceleration(EGO_ID) if ego.active and not self._ego_arrived else 0.0
         vehicles = [{"id": ego.vid, "position": self.lane_length - obs[0], "speed": obs[1], "energy_wh": ego.energy_wh}]
@@ -382,7 +388,7 @@ class PlatoonEnv:
     def _command_ego(self, a_tilde: float, link_state: str) -> dict[str, float] | None:
         """Apply a = min(ã, a_IDM) as a speed command; returns the step record."""
         sim = self._sim
-        ep = self._ep
+        ep = self._current()
         mdp = self.config.mdp
         v = sim.vehicle.getSpeed(EGO_ID)
         if ep.last_command is not None and abs(v - ep.last_command) > 1e-6:
@@ -414,7 +420,7 @@ class PlatoonEnv:
 
     def _sim_step(self, a_tilde: float) -> None:
         sim = self._sim
-        ep = self._ep
+        ep = self._current()
         link_state = self._ego_link_state()
         record = None
         ego = ep.vehicles[0]
@@ -435,7 +441,7 @@ class PlatoonEnv:
                     # distance counts from the lane start (its front is inserted `length` in): Σ Δx = L
                     veh.last_pos = sim.vehicle.getLanePosition(vid)
                     veh.step_distance += veh.last_pos
-        if record is not None and not self._ego_arrived:
+        if record is not None and ep.records is not None and not self._ego_arrived:
             record.update(t=now, v_applied=sim.vehicle.getSpeed(EGO_ID), a_applied=sim.vehicle.getAcceleration(EGO_ID))
             ep.records.append(record)
         self._check_faults()
@@ -448,7 +454,7 @@ class PlatoonEnv:
     def _account(self, now: float, link_state: str) -> None:
         """Integrate each active platoon vehicle's energy (Wh/s × Δt) and detect stop-line crossings."""
         sim = self._sim
-        ep = self._ep
+        ep = self._current()
         approach = self.files.approach_edge
         decel_limit = self.config.scenario.idm.decel
         window = self.config.mdp.energy_after_line
@@ -504,7 +510,7 @@ class PlatoonEnv:
 
     def _check_faults(self) -> None:
         sim = self._sim
-        ep = self._ep
+        ep = self._current()
         ids = {v.vid for v in ep.vehicles}
         if sim.simulation.getCollidingVehiclesNumber():
             if ids & set(sim.simulation.getCollidingVehiclesIDList()):
@@ -519,7 +525,7 @@ class PlatoonEnv:
     def _observe(self) -> np.ndarray:
         """State of eq. 3–11 (see `observation_names`)."""
         sim = self._sim
-        ep = self._ep
+        ep = self._current()
         mdp = self.config.mdp
         obs = np.zeros(self.obs_dim)
         ego_on = ep.vehicles[0].active
@@ -550,15 +556,15 @@ class PlatoonEnv:
 
     def _episode_info(self) -> tuple[float, dict[str, Any]]:
         """Per-vehicle e_i, d_i (eq. 14–15) and the episode totals; returns (ER reward, info)."""
-        ep = self._ep
+        ep = self._current()
         mdp = self.config.mdp
         end = self._sim.simulation.getTime()
         free_flow = self.lane_length / self.vmax
-        rows = []
+        rows: list[dict[str, Any]] = []
         reward = 0.0
         for veh in ep.vehicles:
             crossed = veh.cross is not None
-            cross = veh.cross if crossed else end
+            cross = veh.cross if veh.cross is not None else end
             # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
             delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
             reward += -mdp.weights.energy * veh.energy_wh - mdp.weights.delay * delay

@@ -209,7 +209,7 @@ def _read_links(net: Path) -> dict[int, tuple[str, str]]:
     links: dict[int, tuple[str, str]] = {}
     for conn in ET.parse(net).getroot().iter("connection"):
         if conn.get("tl") == TLS_ID:
-            links[int(conn.get("linkIndex"))] = (conn.get("from"), conn.get("to"))
+            links[int(conn.get("linkIndex", "-1"))] = (conn.get("from", ""), conn.get("to", ""))
     if len(links) != 3 * len(APPROACHES):
         raise ScenarioError(f"{net}: expected 12 signalled movements, netconvert made {len(links)}")
     return links
