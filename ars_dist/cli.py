@@ -19,7 +19,7 @@ from ars_dist.store import provenance, run_files
 from ars_dist.store.checkpoints import CheckpointError
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
-KNOWN_CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
+KNOWN_CONTROLLERS = config_mod.CONTROLLERS
 # Env factories that ship with ars-dist: a run folder naming any other is someone's code (trust rule).
 BUILTIN_ENVS = ("default", "ars_workers.examples.toy_env:make", "workers.toy_env:make")
 TRUST_HELP = "import the workers.env a run folder names even if it is not built in (only for folders you trust)"

@@ -10,11 +10,16 @@ import json
 import math
 import re
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
+# Who drives the ego in an evaluation: the trained linear policy, or a baseline the env runs itself
+# (IDM as ARS's null action, GLOSA, SUMO's own IDM). Policy files of other libraries add their own labels.
+Controller = Literal["ars", "idm", "glosa", "sumo_idm"]
+CONTROLLERS: tuple[str, ...] = get_args(Controller)
+BASELINES: tuple[str, ...] = CONTROLLERS[1:]
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}$")
 
 

@@ -8,12 +8,12 @@ import math
 
 import numpy as np
 import pytest
-from ars_workers.platoon import demand
-from ars_workers.platoon.env import PlatoonEnv
-from ars_workers.rollouts import run_rollout
 
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config
+from ars_workers.platoon import demand
+from ars_workers.platoon.env import PlatoonEnv
+from ars_workers.rollouts import run_rollout
 
 FREE_FLOW = 500.0 / 13.88
 # A lone platoon on an empty network whose W green outlasts its trip: free driving to the line.

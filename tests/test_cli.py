@@ -74,10 +74,9 @@ def test_eval_config_runs_idm_on_ray_and_matches_the_env(tmp_path: Path) -> None
     assert list(doc["controllers"]) == ["idm"]
     episodes = doc["controllers"]["idm"]["episodes"]
     # Reproduce one episode in this process: the actor's result must be the same to the bit.
+    from ars_dist.config import load
     from ars_workers.platoon.env import PlatoonEnv
     from ars_workers.rollouts import run_rollout
-
-    from ars_dist.config import load
 
     env = PlatoonEnv(load(CONFIGS / "quickstart.yaml"))
     try:

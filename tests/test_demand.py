@@ -5,9 +5,9 @@ from __future__ import annotations
 from collections import Counter
 
 import numpy as np
-from ars_workers.platoon import demand
 
 from ars_dist.config import Config
+from ars_workers.platoon import demand
 
 
 def test_rates_and_split_match_the_config() -> None:

@@ -6,10 +6,11 @@ import math
 
 import numpy as np
 import pytest
-from ars_workers.platoon import scenario as scenario_mod
-from ars_workers.platoon.env import PlatoonEnv, observation_names
 
 from ars_dist.config import Config
+from ars_workers.platoon import scenario as scenario_mod
+from ars_workers.platoon.env import PlatoonEnv
+from ars_workers.platoon.observation import ObservationLayout, observation_names
 
 
 @pytest.fixture
@@ -146,9 +147,8 @@ def test_signal_program_one_hot_and_remaining_time(make_env) -> None:
 
 
 def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
-    from ars_workers.rollouts import run_rollout
-
     from ars_dist.algo.policy import LinearPolicy
+    from ars_workers.rollouts import run_rollout
 
     env = make_env()
     rng = np.random.default_rng(0)
@@ -166,9 +166,8 @@ def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
 
 
 def test_prewarmed_states_share_the_preload_not_the_episode(make_env) -> None:
-    from ars_workers.rollouts import run_rollout
-
     from ars_dist.algo.policy import LinearPolicy
+    from ars_workers.rollouts import run_rollout
 
     env = make_env(Config().replace(**{"workers.prewarmed_states": 2}))
     policy = LinearPolicy(np.full(20, 0.05), np.zeros(20), np.ones(20))
@@ -186,3 +185,27 @@ def test_prewarmed_states_share_the_preload_not_the_episode(make_env) -> None:
     cold = make_env()
     for seed in (100_002, 200_004):
         assert run_rollout(env, seed, policy).info == run_rollout(cold, seed, policy).info
+
+
+def test_the_layout_names_every_position() -> None:
+    at = ObservationLayout(3)
+    names = at.names()
+    assert len(names) == at.dim == 20 == len(observation_names(3))
+    assert names[at.ego_distance] == "ego_distance_to_stop_line" and names[at.ego_speed] == "ego_speed"
+    assert names[at.hdv_position(1)] == "hdv1_lane_position" and names[at.hdv_speed(3)] == "hdv3_speed"
+    assert [names[i] for i in (at.leader_gap, at.leader_speed_diff, at.leader_accel_diff, at.signal_remaining)] == [
+        "leader_gap", "leader_speed_diff", "leader_accel_diff", "signal_remaining_time"]
+    assert names[at.signal_phase] == [f"signal_phase_{p}" for p in range(8)]
+
+
+def test_the_envs_satisfy_the_env_protocol() -> None:
+    from ars_workers.env_factory import Env, resolve
+    from ars_workers.examples.toy_env import ToyLinearEnv
+
+    platoon = resolve("default")(Config())
+    try:
+        assert isinstance(platoon, Env) and isinstance(platoon, PlatoonEnv)
+        assert isinstance(ToyLinearEnv(), Env) and isinstance(resolve("ars_workers.examples.toy_env:make")(None), Env)
+        assert not isinstance(object(), Env)
+    finally:
+        platoon.close()

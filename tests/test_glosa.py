@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import pytest
+
+from ars_dist.config import Config
 from ars_workers.platoon.env import PlatoonEnv
 from ars_workers.platoon.glosa import advisory_speed, time_to_green
 from ars_workers.rollouts import run_rollout
-
-from ars_dist.config import Config
 
 DURATIONS = [30.0, 3.0] * 4  # W green, W yellow, E green, …: the ego's green is phase 0
 

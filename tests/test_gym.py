@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 gymnasium = pytest.importorskip("gymnasium")
-from ars_workers.gym_env import PlatoonGymEnv  # noqa: E402
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from ars_dist.config import Config  # noqa: E402
+from ars_workers.gym_env import PlatoonGymEnv  # noqa: E402
 
 
 def test_checker_and_same_mdp() -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
+
 from ars_workers.platoon.idm import idm_acceleration
 
 PARAMS = dict(accel=3.0, decel=2.8, tau=1.0, min_gap=2.0, delta=4.0)

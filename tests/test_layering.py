@@ -72,7 +72,11 @@ def test_the_math_and_the_config_load_neither_ray_nor_sumo() -> None:
 
 def test_the_package_claims_no_generic_import_name() -> None:
     code = "import importlib.util as u; print(u.find_spec('workers') is None, u.find_spec('ars_workers') is not None)"
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd="/")
+    old_name = {f"{path.relative_to(REPO)} imports {name}" for folder in ("ars_dist", "workers", "tests")
+                for path in (REPO / folder).rglob("*.py") for name in _imports(path) if name.split(".")[0] == "workers"}
+    assert not old_name, sorted(old_name)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # other tests put the checkout on it for Ray
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd="/", env=env)
     assert out.stdout.split() == ["True", "True"]
 
 

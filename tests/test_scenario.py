@@ -7,9 +7,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from ars_workers.platoon import scenario as scenario_mod
 
 from ars_dist.config import Config
+from ars_workers.platoon import scenario as scenario_mod
 
 BUILD = "import sys; from ars_dist.config import Config; from ars_workers.platoon.scenario import build; " \
         "print(build(Config().scenario, sys.argv[1]).directory)"

@@ -11,9 +11,9 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
-from ars_workers.platoon.env import PlatoonEnv
 
 from ars_dist.config import Config
+from ars_workers.platoon.env import PlatoonEnv
 
 
 class PlatoonGymEnv(gym.Env):

@@ -14,15 +14,15 @@ import time
 from typing import Any
 
 import numpy as np
-from ars_workers.env_factory import resolve
-from ars_workers.rollouts import run_rollout
 
 from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
-from ars_dist.config import Config, canonical_json, from_dict
+from ars_dist.config import BASELINES, CONTROLLERS, Config, canonical_json, from_dict
+from ars_workers.env_factory import Env, resolve
+from ars_workers.platoon.env import PlatoonEnv
+from ars_workers.rollouts import run_rollout
 
-CONTROLLERS = ("ars", "idm", "glosa", "sumo_idm")
 Params = tuple[np.ndarray, np.ndarray, np.ndarray]  # θ, observation mean, observation std
 
 
@@ -35,10 +35,10 @@ class RolloutWorker:
 
         self.config: Config = from_dict(config)
         self.env = resolve(self.config.workers.env)(self.config)
-        self._envs: dict[str, tuple[Config, Any]] = {canonical_json(self.config.to_dict()): (self.config, self.env)}
+        self._envs: dict[str, tuple[Config, Env]] = {canonical_json(self.config.to_dict()): (self.config, self.env)}
         self.node_id = ray.get_runtime_context().get_node_id()
 
-    def _context(self, task: dict[str, Any] | None) -> tuple[Config, Any]:
+    def _context(self, task: dict[str, Any] | None) -> tuple[Config, Env]:
         """(config, env) for a task: its own config if it carries one, else the worker's."""
         task = task or {}
         data = task.get("config")
@@ -53,7 +53,7 @@ class RolloutWorker:
                 built = from_dict(data)
                 self._envs[key] = (built, resolve(built.workers.env)(built))
             config, env = self._envs[key]
-        if hasattr(env, "record_decisions"):
+        if isinstance(env, PlatoonEnv):
             env.record_decisions = bool(task.get("record", False))
         return config, env
 
@@ -106,8 +106,8 @@ class RolloutWorker:
             if params is None:
                 raise ValueError("controller 'ars' needs a policy")
             rollout = run_rollout(env, task["seed"], LinearPolicy(*params))
-        elif controller in ("idm", "glosa", "sumo_idm"):
-            if not hasattr(env, "files"):
+        elif controller in BASELINES:
+            if not isinstance(env, PlatoonEnv):
                 raise ValueError(f"controller '{controller}' needs the platoon env")
             rollout = run_rollout(env, task["seed"], lambda _obs: 0.0, ego_mode=controller)
         else:

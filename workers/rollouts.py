@@ -8,6 +8,8 @@ from typing import Any
 
 import numpy as np
 
+from ars_workers.env_factory import Env
+
 
 @dataclass
 class Rollout:
@@ -19,8 +21,9 @@ class Rollout:
     info: dict[str, Any]
 
 
-def run_rollout(env: Any, seed: int, act: Callable[[np.ndarray], float], **reset_kwargs: Any) -> Rollout:
-    obs = env.reset(seed, **reset_kwargs)
+def run_rollout(env: Env, seed: int, act: Callable[[np.ndarray], float], ego_mode: str | None = None) -> Rollout:
+    """One episode of `act` on `env`; `ego_mode` (platoon env only) lets the env drive the ego itself."""
+    obs = env.reset(seed) if ego_mode is None else env.reset(seed, ego_mode=ego_mode)  # type: ignore[call-arg]
     visited = [obs]
     total = 0.0
     done = False

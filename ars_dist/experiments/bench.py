@@ -47,7 +47,9 @@ def _train_rows(config: Config, pool: WorkerPool, root: Path, name: str) -> list
 def run(config: Config, episodes: int = 6, iterations: int = 3, growth: bool = False) -> dict[str, Any]:
     """All measurements on a local 2-CPU Ray (started by the caller)."""
     import ray
+
     from ars_workers.benchmarks.sim_bench import SimBench
+    from ars_workers.platoon.observation import ObservationLayout
 
     seeds = list(range(config.eval.seeds_from, config.eval.seeds_from + episodes))
     out: dict[str, Any] = {"machine": _machine(), "config": config.name, "directions": config.ars.directions}
@@ -59,7 +61,7 @@ def run(config: Config, episodes: int = 6, iterations: int = 3, growth: bool = F
     out["raw_steps_per_s"] = raw["raw_steps"] / raw["raw_s"]
     out["episode_s"] = raw["env_s"] / raw["episodes"]
 
-    dim = 14 + 2 * config.scenario.platoon.hdvs
+    dim = ObservationLayout(config.scenario.platoon.hdvs).dim
     theta = np.random.default_rng(0).normal(size=dim) * 0.3
     backends = ray.get(bench.backends.remote(theta, seeds[: max(2, episodes // 2)]))
     out["traci_over_libsumo"] = backends["traci_s"] / backends["libsumo_s"]

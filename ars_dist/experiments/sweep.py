@@ -25,7 +25,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from pydantic import Field as PydanticField
 
-from ars_dist.config import NAME_PATTERN, Config, ConfigError, load, read_yaml
+from ars_dist.config import NAME_PATTERN, Config, ConfigError, Controller, load, read_yaml
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
@@ -87,7 +87,7 @@ class SweepFile(BaseModel):
     base: str
     set: dict[str, Any] = {}
     grid: dict[str, Annotated[list[Any], PydanticField(min_length=1)]] = {}
-    controllers: Annotated[list[Literal["ars", "idm", "glosa", "sumo_idm"]], PydanticField(min_length=1)] = [
+    controllers: Annotated[list[Controller], PydanticField(min_length=1)] = [
         "ars", "idm", "glosa"]
     parallel: int = PydanticField(2, ge=1, le=1000)
     split: Literal["test", "validation"] = "test"

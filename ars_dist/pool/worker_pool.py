@@ -70,6 +70,7 @@ def _one_line(err: BaseException) -> str:
 class WorkerPool:
     def __init__(self, config: Config, count: int, spread: bool = False):
         import ray
+
         from ars_workers.rollout_worker import RolloutWorker
 
         self.config = config

@@ -12,12 +12,12 @@ import time
 from typing import Any
 
 import numpy as np
-from ars_workers.platoon import demand
-from ars_workers.platoon.env import EGO_ID, PlatoonEnv, depart_speed_arg, hdv_id
-from ars_workers.rollouts import run_rollout
 
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config, from_dict
+from ars_workers.platoon import demand
+from ars_workers.platoon.env import EGO_ID, PlatoonEnv, depart_speed_arg, hdv_id
+from ars_workers.rollouts import run_rollout
 
 
 def _raw_idm_episode(env: PlatoonEnv, seed: int) -> tuple[float, int]:

@@ -9,9 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from ars_workers.platoon.scenario import APPROACHES, TURNS
 
 from ars_dist.config import Scenario
+from ars_workers.platoon.scenario import APPROACHES, TURNS
 
 
 @dataclass(frozen=True)

@@ -17,12 +17,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from ars_dist.config import Config
 from ars_workers.platoon import demand, glosa
 from ars_workers.platoon import scenario as scenario_mod
 from ars_workers.platoon.idm import idm_acceleration
+from ars_workers.platoon.observation import ObservationLayout
 from ars_workers.platoon.sumo_home import binary, ensure_sumo_home
-
-from ars_dist.config import Config
 
 EGO_ID = "cav"
 STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped
@@ -52,16 +53,6 @@ def _private_workdir() -> Path:
             except PermissionError:
                 pass
     return Path(tempfile.mkdtemp(prefix=f"{os.getpid()}-", dir=parent))
-
-
-def observation_names(hdvs: int) -> list[str]:
-    """The state vector's layout (eq. 3–11), in order."""
-    names = ["ego_distance_to_stop_line", "ego_speed"]
-    for i in range(1, hdvs + 1):
-        names += [f"hdv{i}_lane_position", f"hdv{i}_speed"]
-    names += ["leader_gap", "leader_speed_diff", "leader_accel_diff", "signal_remaining_time"]
-    names += [f"signal_phase_{p}" for p in range(8)]
-    return names
 
 
 def depart_speed_arg(depart_speed: str | float) -> str:
@@ -147,8 +138,9 @@ class PlatoonEnv:
         self.lane_length = self.files.approach_length
         self.vmax = sc.speed_limit
         self.n = sc.platoon.hdvs
-        self.observation_names = observation_names(self.n)
-        self.obs_dim = len(self.observation_names)
+        self.layout = ObservationLayout(self.n)
+        self.observation_names = self.layout.names()
+        self.obs_dim = self.layout.dim
         self.record_steps = record_steps
         self.record_decisions = False  # one record per decision step, for the MCAP rollout logs
         self._ego_link = self.files.ego_link_indices[0]
@@ -368,16 +360,19 @@ class PlatoonEnv:
         ep = self._current()
         ego = ep.vehicles[0]
         applied = self._sim.vehicle.getAcceleration(EGO_ID) if ego.active and not self._ego_arrived else 0.0
-        vehicles = [{"id": ego.vid, "position": self.lane_length - obs[0], "speed": obs[1], "energy_wh": ego.energy_wh}]
-        for i, veh in enumerate(ep.vehicles[1:]):
-            vehicles.append({"id": veh.vid, "position": obs[2 + 2 * i], "speed": obs[3 + 2 * i],
+        at = self.layout
+        vehicles = [{"id": ego.vid, "position": self.lane_length - obs[at.ego_distance], "speed": obs[at.ego_speed],
+                     "energy_wh": ego.energy_wh}]
+        for i, veh in enumerate(ep.vehicles[1:], start=1):
+            vehicles.append({"id": veh.vid, "position": obs[at.hdv_position(i)], "speed": obs[at.hdv_speed(i)],
                              "energy_wh": veh.energy_wh})
-        k = 2 + 2 * self.n
         return {
-            "sim_time": self._sim.simulation.getTime(), "ego_distance": obs[0], "ego_speed": obs[1],
+            "sim_time": self._sim.simulation.getTime(), "ego_distance": obs[at.ego_distance],
+            "ego_speed": obs[at.ego_speed],
             "ego_accel": applied, "policy_accel": a_tilde, "accel_commanded": ep.last_accel_cmd,
             "accel_applied": applied,
-            "vehicles": vehicles, "signal_phase": int(np.argmax(obs[k + 4:])), "signal_remaining": obs[k + 3],
+            "vehicles": vehicles, "signal_phase": int(np.argmax(obs[at.signal_phase])),
+            "signal_remaining": obs[at.signal_remaining],
             "reward": reward,
         }
 
@@ -527,31 +522,30 @@ class PlatoonEnv:
         sim = self._sim
         ep = self._current()
         mdp = self.config.mdp
-        obs = np.zeros(self.obs_dim)
+        at = self.layout
+        obs = np.zeros(at.dim)
         ego_on = ep.vehicles[0].active
         if ego_on:
-            obs[0] = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
-            obs[1] = sim.vehicle.getSpeed(EGO_ID)
+            obs[at.ego_distance] = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
+            obs[at.ego_speed] = sim.vehicle.getSpeed(EGO_ID)
         elif ep.vehicles[0].cross is not None:
-            obs[0], obs[1] = 0.0, self.vmax
-        for i, veh in enumerate(ep.vehicles[1:]):
-            j = 2 + 2 * i
+            obs[at.ego_distance], obs[at.ego_speed] = 0.0, self.vmax
+        for i, veh in enumerate(ep.vehicles[1:], start=1):
             if veh.cross is not None:
-                obs[j], obs[j + 1] = self.lane_length, self.vmax
+                obs[at.hdv_position(i)], obs[at.hdv_speed(i)] = self.lane_length, self.vmax
             elif veh.active:
-                obs[j] = sim.vehicle.getLanePosition(veh.vid)
-                obs[j + 1] = sim.vehicle.getSpeed(veh.vid)
-        k = 2 + 2 * self.n
+                obs[at.hdv_position(i)] = sim.vehicle.getLanePosition(veh.vid)
+                obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
         leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x) if ego_on else None
         if leader and leader[0]:
-            obs[k] = leader[1] + self.config.scenario.idm.min_gap
-            obs[k + 1] = sim.vehicle.getSpeed(leader[0]) - obs[1]
-            obs[k + 2] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(EGO_ID)
+            obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
+            obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
+            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(EGO_ID)
         else:
-            obs[k], obs[k + 1], obs[k + 2] = mdp.chi.x, mdp.chi.v, mdp.chi.a
+            obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
         now = sim.simulation.getTime()
-        obs[k + 3] = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - now
-        obs[k + 4 + sim.trafficlight.getPhase(scenario_mod.TLS_ID)] = 1.0
+        obs[at.signal_remaining] = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - now
+        obs[at.signal_phase.start + sim.trafficlight.getPhase(scenario_mod.TLS_ID)] = 1.0
         return obs
 
     def _episode_info(self) -> tuple[float, dict[str, Any]]:

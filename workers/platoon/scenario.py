@@ -16,9 +16,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from ars_workers.platoon.sumo_home import binary
-
 from ars_dist.config import Scenario, canonical_json
+from ars_workers.platoon.sumo_home import binary
 
 BUILDER_VERSION = 4  # bump when the generated files change for the same config
 SUMO_VERSION = "1.28.0"
