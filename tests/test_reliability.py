@@ -19,6 +19,7 @@ from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.protocol import PairTask
 from ars_dist.store import checkpoints
 from ars_dist.store.run_files import RunDir, theta_sha256
 from tests.fault_envs import fault_dir
@@ -128,9 +129,7 @@ def test_task_failing_every_attempt_names_what_to_reproduce(ray_local) -> None:
         from ars_dist.pool.worker_pool import TaskFailed
 
         with pytest.raises(TaskFailed) as err:
-            pool.map("run_pair", bad, [{"k": 3, "iteration": 7, "env_seed": 1234567, "delta": np.zeros(16)}],
-                     describe=lambda t: f"rollout pair (iteration {t['iteration']}, direction k={t['k']}, "
-                                        f"env seed {t['env_seed']})")
+            pool.map("run_pair", bad, [PairTask(7, 3, 1234567, np.zeros(16), None)])
     finally:
         pool.shutdown()
     assert str(err.value).startswith(
@@ -143,7 +142,7 @@ def _ckpt(iteration: int, dim: int = 3, big: int = 0) -> checkpoints.Checkpoint:
     rng = np.random.default_rng(iteration)
     stats = RunningStats.from_batch(rng.normal(size=(10, dim)))
     theta = rng.normal(size=dim + big)
-    return checkpoints.Checkpoint(iteration, theta, stats, theta, stats, {"return": -1.0}, Config(), ["a"] * dim)
+    return checkpoints.Checkpoint.of(iteration, theta, stats, theta, stats, {"return": -1.0}, Config(), ["a"] * dim)
 
 
 def test_checkpoint_round_trip_and_keep(tmp_path: Path) -> None:
@@ -181,7 +180,7 @@ dim = 1_000_000  # big, so that a kill lands mid-write
 stats = RunningStats(4, np.zeros(dim), np.ones(dim))
 for i in range(1, 100000):
     theta = np.full(dim, float(i))
-    ckpt = checkpoints.Checkpoint(i, theta, stats, theta, stats, None, Config(), ["a"] * dim)
+    ckpt = checkpoints.Checkpoint.of(i, theta, stats, theta, stats, None, Config(), ["a"] * dim)
     checkpoints.save(Path(sys.argv[1]), ckpt, keep=2)
     print(i, flush=True)
 """

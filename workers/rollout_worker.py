@@ -1,9 +1,9 @@
 """RolloutWorker: the Ray actor body. One process, one private libsumo simulation.
 
 Plain class; the driver wraps it with `ray.remote`. Each result is a pure function of its arguments
-(θ, μ, σ, δ_k, env seed, config), whichever worker runs it. A task may carry its own config (the
-trainings of a sweep share the actors): the worker keeps one env per config, all on its one
-simulation, each reloading it at reset.
+(θ, μ, σ, δ_k, env seed, config), whichever worker runs it. A task names its config by a handle the
+pool registered (the trainings of a sweep share the actors): the worker fetches each config once and
+keeps one env per config, all on its one simulation, each reloading it at reset. Messages: ars_dist.protocol.
 """
 
 from __future__ import annotations
@@ -18,13 +18,11 @@ import numpy as np
 from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
-from ars_dist.config import BASELINES, CONTROLLERS, Config, canonical_json, from_dict
+from ars_dist.config import BASELINES, CONTROLLERS, Config, from_dict
+from ars_dist.protocol import ConfigHandle, Done, EpisodeInfo, EpisodeTask, PairResult, PairTask, Params
 from ars_workers.env_factory import Env, resolve
 from ars_workers.platoon.env import PlatoonEnv
 from ars_workers.rollouts import run_rollout
-
-Params = tuple[np.ndarray, np.ndarray, np.ndarray]  # θ, observation mean, observation std
-
 
 MAX_ENVS = 8  # configs kept per worker; more are rebuilt on demand (the scenario files stay cached)
 
@@ -35,31 +33,33 @@ class RolloutWorker:
 
         self.config: Config = from_dict(config)
         self.env = resolve(self.config.workers.env)(self.config)
-        self._envs: dict[str, tuple[Config, Env]] = {canonical_json(self.config.to_dict()): (self.config, self.env)}
+        self._envs: dict[str, tuple[Config, Env]] = {self.config.sha256(): (self.config, self.env)}
         self.node_id = ray.get_runtime_context().get_node_id()
 
-    def _context(self, task: dict[str, Any] | None) -> tuple[Config, Env]:
-        """(config, env) for a task: its own config if it carries one, else the worker's."""
-        task = task or {}
-        data = task.get("config")
-        if data is None:
+    def _context(self, handle: ConfigHandle | None, record: bool = False) -> tuple[Config, Env]:
+        """(config, env) for a task's config (None: the worker's own), built on first use."""
+        if handle is None:
             config, env = self.config, self.env
         else:
-            key = canonical_json(data)
-            if key not in self._envs:
+            if handle.config_id not in self._envs:
+                import ray
+
                 if len(self._envs) >= MAX_ENVS:  # drop the oldest other env and its scratch folder
                     oldest = next(k for k in self._envs if self._envs[k][1] is not self.env)
                     self._envs.pop(oldest)[1].close()  # if it owned the simulation, the next reset starts it again
-                built = from_dict(data)
-                self._envs[key] = (built, resolve(built.workers.env)(built))
-            config, env = self._envs[key]
+                built = from_dict(ray.get(handle.ref))
+                self._envs[handle.config_id] = (built, resolve(built.workers.env)(built))
+            config, env = self._envs[handle.config_id]
         if isinstance(env, PlatoonEnv):
-            env.record_decisions = bool(task.get("record", False))
+            env.record_decisions = record
         return config, env
 
-    def describe(self, task: dict[str, Any] | None = None) -> dict[str, Any]:
-        """Observation layout (of the task's config, if given) and where this worker runs."""
-        _config, env = self._context(task)
+    def _done(self, result: Any, start: float) -> Done:
+        return Done(result, time.perf_counter() - start, os.getpid(), self.node_id)
+
+    def describe(self, handle: ConfigHandle | None = None) -> dict[str, Any]:
+        """Observation layout (of the handle's config, if given) and where this worker runs."""
+        _config, env = self._context(handle)
         return {"observation_names": list(env.observation_names), "pid": os.getpid(), "node_id": self.node_id}
 
     def close(self) -> None:
@@ -71,49 +71,38 @@ class RolloutWorker:
     def peak_rss_mb(self) -> float:
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
-    def run_pair(self, params: Params, task: dict[str, Any]) -> dict[str, Any]:
+    def run_pair(self, params: Params, task: PairTask) -> Done[PairResult]:
         """θ+νδ_k and θ−νδ_k on the same env seed; returns both returns and the states' partial."""
         start = time.perf_counter()
-        config, env = self._context(task)
+        config, env = self._context(task.config, task.record)
         theta, mean, std = params
-        delta = np.asarray(task["delta"])
+        delta = np.asarray(task.delta)
         nu = config.ars.noise
-        plus = run_rollout(env, task["env_seed"], LinearPolicy(theta + nu * delta, mean, std))
-        minus = run_rollout(env, task["env_seed"], LinearPolicy(theta - nu * delta, mean, std))
+        plus = run_rollout(env, task.env_seed, LinearPolicy(theta + nu * delta, mean, std))
+        minus = run_rollout(env, task.env_seed, LinearPolicy(theta - nu * delta, mean, std))
         stats = RunningStats.from_batch(np.concatenate([plus.observations, minus.observations]))
-        return {
-            "k": task["k"],
-            "r_plus": plus.total_return,
-            "r_minus": minus.total_return,
-            "steps": plus.steps + minus.steps,
-            "sim_steps": plus.info.get("sumo_steps", plus.steps) + minus.info.get("sumo_steps", minus.steps),
-            "stats": stats.to_arrays(),
-            "info_plus": plus.info,
-            "info_minus": minus.info,
-            "busy_s": time.perf_counter() - start,
-            "pid": os.getpid(),
-            "node_id": self.node_id,
-        }
+        return self._done(PairResult(
+            k=task.k, r_plus=plus.total_return, r_minus=minus.total_return, steps=plus.steps + minus.steps,
+            sim_steps=plus.info.get("sumo_steps", plus.steps) + minus.info.get("sumo_steps", minus.steps),
+            stats=stats.to_arrays(), info_plus=plus.info, info_minus=minus.info), start)
 
-    def run_episode(self, params: Params | None, task: dict[str, Any]) -> dict[str, Any]:
+    def run_episode(self, params: Params | None, task: EpisodeTask) -> Done[EpisodeInfo]:
         """One evaluation episode; never touches the observation statistics."""
         start = time.perf_counter()
-        _config, env = self._context(task)
-        controller = task["controller"]
-        if task.get("policy") is not None:  # a policy file of another library (see ars_dist.algo.mlp_policy)
-            rollout = run_rollout(env, task["seed"], MLPPolicy(MLPSpec.from_arrays(task["policy"], controller)))
+        _config, env = self._context(task.config, task.record)
+        controller = task.controller
+        if task.policy is not None:  # a policy file of another library (see ars_dist.algo.mlp_policy)
+            rollout = run_rollout(env, task.seed, MLPPolicy(MLPSpec.from_arrays(task.policy, controller)))
         elif controller == "ars":
             if params is None:
                 raise ValueError("controller 'ars' needs a policy")
-            rollout = run_rollout(env, task["seed"], LinearPolicy(*params))
+            rollout = run_rollout(env, task.seed, LinearPolicy(*params))
         elif controller in BASELINES:
             if not isinstance(env, PlatoonEnv):
                 raise ValueError(f"controller '{controller}' needs the platoon env")
-            rollout = run_rollout(env, task["seed"], lambda _obs: 0.0, ego_mode=controller)
+            rollout = run_rollout(env, task.seed, lambda _obs: 0.0, ego_mode=controller)
         else:
             raise ValueError(f"unknown controller '{controller}' (choose from {', '.join(CONTROLLERS)})")
         info = dict(rollout.info)
-        info.update(seed=task["seed"], controller=controller, total_return=rollout.total_return,
-                    steps=rollout.steps, busy_s=time.perf_counter() - start, pid=os.getpid(),
-                    node_id=self.node_id)
-        return info
+        info.update(seed=task.seed, controller=controller, total_return=rollout.total_return, steps=rollout.steps)
+        return self._done(info, start)

@@ -22,8 +22,9 @@ import numpy as np
 
 from ars_dist.algo import ars
 from ars_dist.config import Config
-from ars_dist.experiments.trainer import TrainState, run_iteration, train
+from ars_dist.experiments.trainer import TrainState, pair_tasks, run_iteration, train
 from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.protocol import PairTask
 from ars_dist.store import provenance
 from ars_dist.store.run_files import RunDir
 
@@ -32,10 +33,9 @@ def _machine() -> dict[str, Any]:
     return {**provenance.machine(), "python": platform.python_version(), "sumo": "1.28.0"}
 
 
-def _iteration_tasks(config: Config, dim: int, j: int) -> list[dict[str, Any]]:
-    deltas = ars.directions(config.seed, j, config.ars.directions, dim)
-    return [{"k": k, "iteration": j, "env_seed": ars.env_seed(config.seed, j, k), "delta": deltas[k]}
-            for k in range(config.ars.directions)]
+def _iteration_tasks(config: Config, dim: int, j: int) -> list[PairTask]:
+    """Iteration j's pairs on the workers' own config (the bench's pools are built from it)."""
+    return pair_tasks(config, None, j, ars.directions(config.seed, j, config.ars.directions, dim))
 
 
 def _train_rows(config: Config, pool: WorkerPool, root: Path, name: str) -> list[dict[str, Any]]:
@@ -82,7 +82,7 @@ def run(config: Config, episodes: int = 6, iterations: int = 3, growth: bool = F
             results, stats = pool.map("run_pair", params, tasks)
             walls[workers] = stats
             if workers == 2:
-                service_returns = [x for r in results for x in (r["r_plus"], r["r_minus"])]
+                service_returns = [x for r in results for x in (r.r_plus, r.r_minus)]
                 out["worker_peak_rss_mb"] = max(ray.get([a.peak_rss_mb.remote() for a in pool.actors]))
         finally:
             pool.shutdown()

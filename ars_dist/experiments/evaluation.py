@@ -11,8 +11,7 @@ import numpy as np
 from ars_dist.algo.mlp_policy import MLPSpec
 from ars_dist.config import Config
 from ars_dist.pool.worker_pool import WorkerPool
-
-VEHICLE_KEYS = ("id", "energy_wh", "delay_s", "depart_s", "scheduled_depart_s", "cross_s")
+from ars_dist.protocol import VEHICLE_KEYS, EpisodeTask
 
 
 def eval_seeds(config: Config, episodes: int | None = None) -> list[int]:
@@ -89,16 +88,19 @@ def summarise(episodes: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+def saved_pct(base: float | None, mine: float | None) -> float | None:
+    """The paper's "Imp.": % less than the baseline's value (None when either is missing or the base is 0)."""
+    return None if not base or mine is None else 100 * (base - mine) / base
+
+
 def improvement(results: dict[str, dict[str, Any]], baseline: str = "idm") -> None:
     """Adds the paper's "Imp." column: % less energy and delay per vehicle than the baseline."""
     base = results.get(baseline)
     if base is None:
         return
     for res in results.values():
-        res["improvement_vs_idm_pct"] = {
-            key: (None if base[key] in (None, 0) or res[key] is None else 100 * (base[key] - res[key]) / base[key])
-            for key in ("energy_per_vehicle_wh", "delay_per_vehicle_s")
-        }
+        res["improvement_vs_idm_pct"] = {key: saved_pct(base[key], res[key])
+                                         for key in ("energy_per_vehicle_wh", "delay_per_vehicle_s")}
 
 
 def run_episodes(
@@ -109,12 +111,10 @@ def run_episodes(
     """All (controller, seed) episodes in one parallel map, controller-major; the raw episode infos.
     `config` (default: the pool's) is the scenario and MDP the episodes run in; `external` maps the
     labels of policy files from other libraries (also listed in `controllers`) to their specs."""
-    data = None if config is None else config.to_dict()
+    handle = pool.register(config if config is not None else pool.config)
     arrays = {label: spec.to_arrays() for label, spec in (external or {}).items()}
-    tasks = [{"controller": c, "seed": s, "record": record, "config": data, "policy": arrays.get(c)}
-             for c in controllers for s in seeds]
-    infos, _ = pool.map("run_episode", params, tasks,
-                        describe=lambda t: f"evaluation episode ({t['controller']}, seed {t['seed']})")
+    tasks = [EpisodeTask(c, s, handle, record, arrays.get(c)) for c in controllers for s in seeds]
+    infos, _ = pool.map("run_episode", params, tasks)
     return infos
 
 

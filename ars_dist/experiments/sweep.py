@@ -292,13 +292,10 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
                 _cut_episodes(m["controllers"][controller]) for m in members if controller in m["controllers"])
         for controller in sweep.controllers:  # after every controller's means: IDM is the reference
             if controller != "idm" and "idm" in sweep.controllers:
-                base = row.get("idm_energy_wh")
-                mine = row.get(f"{controller}_energy_wh")
-                row[f"{controller}_energy_saved_pct"] = None if not base or mine is None else 100 * (base - mine) / base
-                base_d = row.get("idm_delay_s")
-                mine_d = row.get(f"{controller}_delay_s")
-                row[f"{controller}_delay_saved_pct"] = (
-                    None if not base_d or mine_d is None else 100 * (base_d - mine_d) / base_d)
+                for short in ("energy", "delay"):
+                    unit = "wh" if short == "energy" else "s"
+                    row[f"{controller}_{short}_saved_pct"] = evaluation.saved_pct(
+                        row.get(f"idm_{short}_{unit}"), row.get(f"{controller}_{short}_{unit}"))
         if "ars" in sweep.controllers and "glosa" in sweep.controllers:
             row.update(paired_vs(members, "ars", "glosa"))
         rows.append(row)

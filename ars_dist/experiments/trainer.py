@@ -10,7 +10,7 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -20,14 +20,20 @@ from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
 from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.protocol import ConfigHandle, PairResult, PairTask
 from ars_dist.store import checkpoints, rollout_log
 from ars_dist.store.run_files import PolicySnapshot, RunDir
 
 logger = logging.getLogger(__name__)
 
 
-@dataclass
+EVAL_KEYS = ("return", "energy_per_vehicle_wh", "delay_per_vehicle_s")
+
+
+@dataclass(frozen=True)
 class TrainState:
+    """What Algorithm 1 carries from one iteration to the next (and a checkpoint holds)."""
+
     theta: np.ndarray
     stats: RunningStats
     iteration: int  # iterations completed
@@ -43,14 +49,25 @@ class TrainState:
     def from_checkpoint(cls, ckpt: checkpoints.Checkpoint) -> TrainState:
         return cls(ckpt.theta, ckpt.stats, ckpt.iteration, ckpt.best_theta, ckpt.best_stats, ckpt.best_eval)
 
+    def evaluated(self, found: dict[str, Any]) -> TrainState:
+        """This state with `found` (an evaluation of its θ) kept as the best if it beats the best so far."""
+        if self.best_eval is not None and found["return"] <= self.best_eval["return"]:
+            return self
+        best = {k: found[k] for k in EVAL_KEYS} | {"iteration": self.iteration}
+        return replace(self, best_theta=self.theta, best_stats=self.stats, best_eval=best)
 
-def _describe_pair(task: dict[str, Any]) -> str:
-    return f"rollout pair (iteration {task['iteration']}, direction k={task['k']}, env seed {task['env_seed']})"
+
+def pair_tasks(config: Config, handle: ConfigHandle | None, j: int, deltas: np.ndarray,
+               record: bool = False) -> list[PairTask]:
+    """The K rollout pairs of iteration j: direction k and its env seed (from the training range)."""
+    low, high = config.seeds.train
+    return [PairTask(j, k, ars.env_seed(config.seed, j, k, low, high), deltas[k], handle, record)
+            for k in range(config.ars.directions)]
 
 
 def run_iteration(
     pool: WorkerPool, config: Config, state: TrainState
-) -> tuple[TrainState, dict[str, Any], list[dict[str, Any]]]:
+) -> tuple[TrainState, dict[str, Any], list[PairResult]]:
     """One ARS iteration j = state.iteration; returns the next state, its metrics and the pair results."""
     import ray
 
@@ -61,19 +78,16 @@ def run_iteration(
     mean, std = state.stats.mean_std()
     params_ref = ray.put((state.theta, mean, std))
     record = rollout_log.wants_steps(config, j + 1, "train")
-    config_dict = config.to_dict()  # tasks carry their config: a sweep's trainings share the actors
-    tasks = [
-        {"k": k, "iteration": j, "env_seed": ars.env_seed(config.seed, j, k, *config.seeds.train), "delta": deltas[k],
-         "record": record, "config": config_dict}
-        for k in range(cfg.directions)
-    ]
-    results, map_stats = pool.map("run_pair", params_ref, tasks, describe=_describe_pair)
-    r_plus = np.array([r["r_plus"] for r in results])
-    r_minus = np.array([r["r_minus"] for r in results])
+    # tasks name their config: a sweep's trainings share the actors
+    tasks = pair_tasks(config, pool.register(config), j, deltas, record)
+    results: list[PairResult]
+    results, map_stats = pool.map("run_pair", params_ref, tasks)
+    r_plus = np.array([r.r_plus for r in results])
+    r_minus = np.array([r.r_minus for r in results])
     update = ars.ars_step(state.theta, deltas, r_plus, r_minus, cfg.top_directions, cfg.step_size)
     stats = state.stats
     for r in results:  # fixed k order: the merged floats do not depend on who finished first
-        stats = stats.merge(RunningStats.from_arrays(r["stats"]))
+        stats = stats.merge(RunningStats.from_arrays(r.stats))
     returns = np.concatenate([r_plus, r_minus])
     wall = map_stats.wall_s
     row = {
@@ -81,8 +95,8 @@ def run_iteration(
         "rollouts": 2 * cfg.directions,
         "rollout_wall_s": wall,
         "rollouts_per_s": 2 * cfg.directions / wall if wall > 0 else None,
-        "env_steps_per_s": sum(r["sim_steps"] for r in results) / wall if wall > 0 else None,
-        "decision_steps": int(sum(r["steps"] for r in results)),
+        "env_steps_per_s": sum(r.sim_steps for r in results) / wall if wall > 0 else None,
+        "decision_steps": int(sum(r.steps for r in results)),
         "reward_mean": float(returns.mean()),
         "reward_max": float(returns.max()),
         "reward_min": float(returns.min()),
@@ -105,17 +119,17 @@ class TrainingDiverged(RuntimeError):
     """The update produced a non-finite θ (e.g. a step size far too large for the returns' scale)."""
 
 
-def _log_pairs(log: rollout_log.RolloutLog, iteration: int, results: list[dict[str, Any]]) -> None:
+def _log_pairs(log: rollout_log.RolloutLog, iteration: int, results: list[PairResult]) -> None:
     for r in results:
-        k = r["k"]
-        seed = r["info_plus"].get("env_seed", 0)
-        log.episode(iteration, 2 * k, "train", k, +1, seed, r["r_plus"], r["info_plus"])
-        log.episode(iteration, 2 * k + 1, "train", k, -1, seed, r["r_minus"], r["info_minus"])
+        seed = r.info_plus.get("env_seed", 0)
+        log.episode(iteration, 2 * r.k, "train", r.k, +1, seed, r.r_plus, r.info_plus)
+        log.episode(iteration, 2 * r.k + 1, "train", r.k, -1, seed, r.r_minus, r.info_minus)
 
 
 def _evaluate(
-    pool: WorkerPool, config: Config, state: TrainState, row: dict[str, Any], log: rollout_log.RolloutLog | None
-) -> None:
+    pool: WorkerPool, config: Config, state: TrainState, log: rollout_log.RolloutLog | None
+) -> dict[str, Any]:
+    """θ of `state` on the evaluation (validation) seeds: the summary of `evaluation.summarise`."""
     mean, std = state.stats.mean_std()
     record = log is not None and rollout_log.wants_steps(config, state.iteration, "eval")
     seeds = evaluation.eval_seeds(config)
@@ -124,17 +138,11 @@ def _evaluate(
         first = 2 * config.ars.directions
         for i, info in enumerate(infos):
             log.episode(state.iteration, first + i, "eval", None, 0, info["seed"], info["total_return"], info)
-    res = evaluation.summarise_by_controller(["ars"], infos)["ars"]
-    row.update(eval_return=res["return"], eval_energy_per_vehicle_wh=res["energy_per_vehicle_wh"],
-               eval_delay_per_vehicle_s=res["delay_per_vehicle_s"])
-    if state.best_eval is None or res["return"] > state.best_eval["return"]:
-        state.best_theta, state.best_stats = state.theta, state.stats
-        state.best_eval = {k: res[k] for k in ("return", "energy_per_vehicle_wh", "delay_per_vehicle_s")}
-        state.best_eval["iteration"] = state.iteration
+    return evaluation.summarise_by_controller(["ars"], infos)["ars"]
 
 
 def _checkpoint(run: RunDir, config: Config, state: TrainState, names: list[str]) -> None:
-    checkpoints.save(run.path, checkpoints.Checkpoint(
+    checkpoints.save(run.path, checkpoints.Checkpoint.of(
         iteration=state.iteration, theta=state.theta, stats=state.stats, best_theta=state.best_theta,
         best_stats=state.best_stats, best_eval=state.best_eval, config=config, observation_names=names,
     ), keep=config.checkpoint.keep)
@@ -168,10 +176,12 @@ class _Session:
                 f"ars.noise {config.ars.noise}); {run.path / 'policy.npz'} keeps iteration {previous.iteration}'s θ")
         if log is not None:
             _log_pairs(log, state.iteration, results)
-        row.update(eval_return=None, eval_energy_per_vehicle_wh=None, eval_delay_per_vehicle_s=None)
+        found: dict[str, Any] = {}
         every = config.eval.every
         if (every and state.iteration % every == 0) or state.iteration == total:
-            _evaluate(self.pool, config, state, row, log)
+            found = _evaluate(self.pool, config, state, log)
+            state = state.evaluated(found)
+        row.update({f"eval_{k}": found.get(k) for k in EVAL_KEYS})
         run.save_policy(PolicySnapshot(state.theta, state.stats, state.iteration, config, names))
         row["wall_s"] = time.perf_counter() - t0
         row["elapsed_s"] = time.perf_counter() - self.started

@@ -11,11 +11,12 @@ import logging
 import threading
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from ars_dist.config import Config
+from ars_dist.protocol import ConfigHandle, Done
 
 log = logging.getLogger(__name__)
 
@@ -49,12 +50,22 @@ class _Health:
 
 
 @dataclass
+class _InFlight:
+    """One submitted task: its Ray ref, which task, which attempt, and the actor generation it ran on."""
+
+    ref: Any
+    index: int
+    attempt: int
+    generation: int
+
+
+@dataclass
 class _Slot:
-    """What one map has running on one actor: refs in submission order (an actor runs them in order)."""
+    """What one map has running on one actor, in submission order (an actor runs them in order)."""
 
     health: _Health
-    inflight: deque = field(default_factory=deque)  # (ref, task index, attempt, generation)
-    head_since: float = 0.0
+    inflight: deque[_InFlight] = field(default_factory=deque)
+    head_since: float = 0.0  # when the task at the head of `inflight` started to be the one running
 
     @property
     def actor(self) -> Any:
@@ -65,6 +76,108 @@ def _one_line(err: BaseException) -> str:
     text = [line for line in str(err).strip().splitlines() if line.strip()]
     # Ray wraps the remote traceback; its last line is the original exception.
     return text[-1].strip() if text else type(err).__name__
+
+
+def _describe(task: Any, index: int) -> str:
+    describe = getattr(task, "describe", None)
+    return describe() if callable(describe) else f"task {index}"
+
+
+class _Dispatch:
+    """The state of one map: tasks waiting, tasks running on each actor, results back. The pool's loop
+    is `submit → collect → reap_timeouts` until `finished`; `fail` re-queues a task or gives up."""
+
+    def __init__(self, pool: WorkerPool, method: str, shared: Any, tasks: Sequence[Any]):
+        self.pool, self.method, self.shared, self.tasks = pool, method, shared, tasks
+        self.cfg = pool.config.workers
+        self.waiting: deque[tuple[int, int]] = deque((i, 1) for i in range(len(tasks)))  # (index, attempt)
+        self.slots = [_Slot(h) for h in pool._health]
+        self.running: dict[Any, _Slot] = {}  # ref → the slot it runs on
+        self.results: list[Any] = [None] * len(tasks)
+        self.done = 0
+        self.stats = MapStats()
+        self.stalled_since: float | None = None
+
+    @property
+    def finished(self) -> bool:
+        return self.done == len(self.tasks)
+
+    def submit(self) -> None:
+        """Top every healthy actor up to TASKS_IN_FLIGHT_PER_WORKER, round-robin."""
+        for _ in range(TASKS_IN_FLIGHT_PER_WORKER):
+            for slot in self.slots:
+                if self.waiting and slot.health.ping is None and len(slot.inflight) < TASKS_IN_FLIGHT_PER_WORKER:
+                    index, attempt = self.waiting.popleft()
+                    ref = getattr(slot.actor, self.method).remote(self.shared, self.tasks[index])
+                    if not slot.inflight:
+                        slot.head_since = time.monotonic()
+                    slot.inflight.append(_InFlight(ref, index, attempt, slot.health.generation))
+                    self.running[ref] = slot
+
+    def wait_for_a_worker(self) -> None:
+        """Every worker is restarting: wait for one to answer, up to workers.task_timeout."""
+        import ray
+
+        self.stalled_since = self.stalled_since or time.monotonic()
+        if time.monotonic() - self.stalled_since > self.cfg.task_timeout:
+            raise TaskFailed(f"no rollout worker came back within workers.task_timeout "
+                             f"({self.cfg.task_timeout:.0f} s); {len(self.tasks) - self.done} tasks left")
+        pings = [h.ping for h in self.pool._health if h.ping is not None]
+        if pings:
+            ray.wait(pings, num_returns=1, timeout=_POLL_S)
+
+    def collect(self) -> None:
+        """Take in whatever finished within one poll: a result, or a failure to re-issue."""
+        import ray
+
+        self.stalled_since = None
+        ready, _ = ray.wait(list(self.running), num_returns=1, timeout=_POLL_S)
+        for ref in ready:
+            slot = self.running.pop(ref)
+            entry = next(e for e in slot.inflight if e.ref == ref)
+            slot.inflight.remove(entry)
+            slot.head_since = time.monotonic()
+            try:
+                answer: Done = ray.get(ref)
+            except (ray.exceptions.RayError, OSError) as err:
+                self.fail(slot, entry, err)
+                continue
+            self.results[entry.index] = answer.result
+            self.done += 1
+            self.stats.busy_s += answer.busy_s
+            self.stats.pids.add(answer.pid)
+            self.stats.node_ids.add(answer.node_id)
+
+    def fail(self, slot: _Slot, entry: _InFlight, err: BaseException) -> None:
+        with self.pool._lock:
+            if entry.generation == slot.health.generation:  # one death fails all it ran: count it once
+                slot.health.generation += 1
+                self.stats.restarts += 1
+                # No new work for it until it answers: a restart on a lost node may wait for a free
+                # CPU forever, and the live workers take over its share meanwhile.
+                slot.health.ping = slot.actor.describe.remote()
+        what = _describe(self.tasks[entry.index], entry.index)
+        if entry.attempt >= self.cfg.max_task_attempts:
+            raise TaskFailed(f"{what} failed {entry.attempt} times, last: {_one_line(err)}")
+        log.warning("%s failed (attempt %d of %d), re-issuing: %s", what, entry.attempt, self.cfg.max_task_attempts,
+                    _one_line(err))
+        self.stats.retries += 1
+        self.waiting.appendleft((entry.index, entry.attempt + 1))
+
+    def reap_timeouts(self) -> None:
+        """A task running past workers.task_timeout is a hung simulation: kill its process; Ray restarts
+        it, its tasks fail and are re-issued."""
+        import ray
+
+        now = time.monotonic()
+        for slot in self.slots:
+            if slot.inflight and now - slot.head_since > self.cfg.task_timeout:
+                head = slot.inflight[0]
+                log.warning("%s exceeded workers.task_timeout (%.0f s); restarting its worker",
+                            _describe(self.tasks[head.index], head.index), self.cfg.task_timeout)
+                self.stats.timeouts += 1
+                slot.head_since = now
+                ray.kill(slot.actor, no_restart=False)
 
 
 class WorkerPool:
@@ -90,111 +203,47 @@ class WorkerPool:
         # Several maps may run at once (the trainings of a sweep, one thread each).
         self._health = [_Health(a) for a in self.actors]
         self._lock = threading.Lock()
+        self._configs: dict[str, ConfigHandle] = {}
+
+    def register(self, config: Config) -> ConfigHandle:
+        """The handle tasks name `config` by: put in Ray's object store once per pool."""
+        import ray
+
+        config_id = config.sha256()
+        with self._lock:
+            if config_id not in self._configs:
+                self._configs[config_id] = ConfigHandle(config_id, ray.put(config.to_dict()))
+            return self._configs[config_id]
 
     def observation_names_for(self, config: Config) -> list[str]:
         """The observation layout of `config`'s env (it may differ from the pool's, e.g. another n)."""
         import ray
 
-        if config.to_dict() == self.config.to_dict():
+        if config.sha256() == self.config.sha256():
             return self.observation_names
-        return ray.get(self.actors[0].describe.remote({"config": config.to_dict()}))["observation_names"]
+        return ray.get(self.actors[0].describe.remote(self.register(config)))["observation_names"]
 
     def pids(self) -> list[int]:
         import ray
 
         return [d["pid"] for d in ray.get([a.describe.remote() for a in self.actors])]
 
-    def map(
-        self,
-        method: str,
-        shared: Any,
-        tasks: list[dict[str, Any]],
-        describe: Callable[[dict[str, Any]], str] | None = None,
-    ) -> tuple[list[Any], MapStats]:
-        """Run `actor.method(shared, task)` for every task; results come back in task order."""
-        import ray
-
-        cfg = self.config.workers
+    def map(self, method: str, shared: Any, tasks: Sequence[Any]) -> tuple[list[Any], MapStats]:
+        """Run `actor.method(shared, task)` for every task (each answers a `Done`); the results in task
+        order. A task with a `describe()` is named by it in warnings and errors."""
         start = time.perf_counter()
-        queue: deque[tuple[int, int]] = deque((i, 1) for i in range(len(tasks)))
-        slots = [_Slot(h) for h in self._health]
-        owner: dict[Any, _Slot] = {}
-        results: list[Any] = [None] * len(tasks)
-        done = 0
-        stats = MapStats()
-        stalled_since: float | None = None
-
-        def submit(slot: _Slot) -> None:
-            index, attempt = queue.popleft()
-            ref = getattr(slot.actor, method).remote(shared, tasks[index])
-            if not slot.inflight:
-                slot.head_since = time.monotonic()
-            slot.inflight.append((ref, index, attempt, slot.health.generation))
-            owner[ref] = slot
-
-        def fail(slot: _Slot, entry: tuple, err: BaseException) -> None:
-            _ref, index, attempt, generation = entry
-            with self._lock:
-                if generation == slot.health.generation:  # one death fails all it ran: count it once
-                    slot.health.generation += 1
-                    stats.restarts += 1
-                    # No new work for it until it answers: a restart on a lost node may wait for a free
-                    # CPU forever, and the live workers take over its share meanwhile.
-                    slot.health.ping = slot.actor.describe.remote()
-            what = describe(tasks[index]) if describe else f"task {index}"
-            if attempt >= cfg.max_task_attempts:
-                raise TaskFailed(f"{what} failed {attempt} times, last: {_one_line(err)}")
-            log.warning("%s failed (attempt %d of %d), re-issuing: %s", what, attempt, cfg.max_task_attempts,
-                        _one_line(err))
-            stats.retries += 1
-            queue.appendleft((index, attempt + 1))
-
-        while done < len(tasks):
+        run = _Dispatch(self, method, shared, tasks)
+        while not run.finished:
             for health in self._health:
                 self._check_ping(health)
-            for _ in range(TASKS_IN_FLIGHT_PER_WORKER):
-                for slot in slots:
-                    if queue and slot.health.ping is None and len(slot.inflight) < TASKS_IN_FLIGHT_PER_WORKER:
-                        submit(slot)
-            if not owner:  # every worker is restarting: wait for the first to come back
-                stalled_since = stalled_since or time.monotonic()
-                if time.monotonic() - stalled_since > cfg.task_timeout:
-                    raise TaskFailed(f"no rollout worker came back within workers.task_timeout "
-                                     f"({cfg.task_timeout:.0f} s); {len(tasks) - done} tasks left")
-                pings = [h.ping for h in self._health if h.ping is not None]
-                if pings:
-                    ray.wait(pings, num_returns=1, timeout=_POLL_S)
+            run.submit()
+            if not run.running:
+                run.wait_for_a_worker()
                 continue
-            stalled_since = None
-            ready, _ = ray.wait(list(owner), num_returns=1, timeout=_POLL_S)
-            for ref in ready:
-                slot = owner.pop(ref)
-                entry = next(e for e in slot.inflight if e[0] == ref)
-                slot.inflight.remove(entry)
-                slot.head_since = time.monotonic()
-                try:
-                    result = ray.get(ref)
-                except (ray.exceptions.RayError, OSError) as err:
-                    fail(slot, entry, err)
-                    continue
-                results[entry[1]] = result
-                done += 1
-                stats.busy_s += result.get("busy_s", 0.0)
-                stats.pids.add(result.get("pid", 0))
-                stats.node_ids.add(result.get("node_id", ""))
-            now = time.monotonic()
-            for slot in slots:
-                if slot.inflight and now - slot.head_since > cfg.task_timeout:
-                    # A hung simulation: kill the process; Ray restarts it and its tasks fail → re-issued.
-                    _ref, index, _attempt, _gen = slot.inflight[0]
-                    what = describe(tasks[index]) if describe else f"task {index}"
-                    log.warning("%s exceeded workers.task_timeout (%.0f s); restarting its worker", what,
-                                cfg.task_timeout)
-                    stats.timeouts += 1
-                    slot.head_since = now
-                    ray.kill(slot.actor, no_restart=False)
-        stats.wall_s = time.perf_counter() - start
-        return results, stats
+            run.collect()
+            run.reap_timeouts()
+        run.stats.wall_s = time.perf_counter() - start
+        return run.results, run.stats
 
     def _check_ping(self, health: _Health) -> None:
         import ray

@@ -24,6 +24,7 @@ from ars_dist import __version__
 from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, from_dict
+from ars_dist.store.run_files import PolicySnapshot
 
 log = logging.getLogger(__name__)
 
@@ -45,19 +46,29 @@ class DamagedCheckpoint(CheckpointError):
 
 @dataclass(frozen=True)
 class Checkpoint:
-    iteration: int
-    theta: np.ndarray
-    stats: RunningStats
+    """The policy at the end of an iteration (θ, statistics, config, layout) and the best evaluated one."""
+
+    policy: PolicySnapshot
     best_theta: np.ndarray
     best_stats: RunningStats
     best_eval: dict[str, Any] | None
-    config: Config
-    observation_names: list[str]
     path: Path | None = None
 
+    @classmethod
+    def of(cls, iteration: int, theta: np.ndarray, stats: RunningStats, best_theta: np.ndarray,
+           best_stats: RunningStats, best_eval: dict[str, Any] | None, config: Config, observation_names: list[str],
+           path: Path | None = None) -> Checkpoint:
+        return cls(PolicySnapshot(theta, stats, iteration, config, observation_names), best_theta, best_stats,
+                   best_eval, path)
+
+    iteration = property(lambda self: self.policy.iteration)
+    theta = property(lambda self: self.policy.theta)
+    stats = property(lambda self: self.policy.stats)
+    config = property(lambda self: self.policy.config)
+    observation_names = property(lambda self: self.policy.observation_names)
+
     def params(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        mean, std = self.stats.mean_std()
-        return self.theta, mean, std
+        return self.policy.params()
 
 
 def _sha256(data: bytes) -> str:
@@ -152,7 +163,7 @@ def load_dir(path: Path) -> Checkpoint:
                 raise DamagedCheckpoint(path, f"{label}{bad}")
         iteration = int(meta["iteration"])
         config = from_dict(meta["config"])
-        return Checkpoint(
+        return Checkpoint.of(
             iteration=iteration, theta=arrays["theta"], stats=RunningStats.from_arrays(arrays),
             best_theta=arrays["best_theta"], best_stats=RunningStats.from_arrays(best), best_eval=meta["best_eval"],
             config=config, observation_names=names, path=path,

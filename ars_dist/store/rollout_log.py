@@ -26,6 +26,7 @@ from typing import Any
 import orjson
 
 from ars_dist.config import Config
+from ars_dist.protocol import VEHICLE_KEYS
 
 STEP_TOPIC, EPISODE_TOPIC, ITERATION_TOPIC = "/rollout/step", "/rollout/episode", "/training/iteration"
 _NUMBER = {"type": "number"}
@@ -164,7 +165,7 @@ class RolloutLog:
         for rec in info.get("decision_records", []):
             stamp = start + int(round(rec["sim_time"] * _NS))
             self._add(STEP_TOPIC, stamp, {"iteration": iteration, "episode": episode, **rec})
-        vehicles = [{k: v[k] for k in ("id", "energy_wh", "delay_s", "depart_s", "scheduled_depart_s", "cross_s")}
+        vehicles = [{k: v[k] for k in VEHICLE_KEYS}
                     for v in info.get("vehicles", [])]
         end_s = max((v["cross_s"] for v in vehicles), default=0.0)
         self._add(EPISODE_TOPIC, start + int(round(end_s * _NS)), {

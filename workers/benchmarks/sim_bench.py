@@ -15,6 +15,7 @@ import numpy as np
 
 from ars_dist.algo.policy import LinearPolicy
 from ars_dist.config import Config, from_dict
+from ars_dist.protocol import PairTask, Params
 from ars_workers.platoon import demand
 from ars_workers.platoon.env import EGO_ID, PlatoonEnv, depart_speed_arg, hdv_id
 from ars_workers.rollouts import run_rollout
@@ -102,7 +103,7 @@ class SimBench:
             same = same and a.info == b.info and a.observations.tobytes() == b.observations.tobytes()
         return {"libsumo_s": lib_s, "traci_s": tra_s, "identical": same, "episodes": len(seeds)}
 
-    def traci_loop(self, params: tuple[np.ndarray, np.ndarray, np.ndarray], tasks: list[dict[str, Any]]) -> dict:
+    def traci_loop(self, params: Params, tasks: list[PairTask]) -> dict:
         """The paper's way: every rollout of the iteration one after another over TraCI, each pre-loaded."""
         theta, mean, std = params
         nu = self.config.ars.noise
@@ -111,8 +112,8 @@ class SimBench:
         returns = []
         for task in tasks:
             for sign in (1.0, -1.0):
-                policy = LinearPolicy(theta + sign * nu * np.asarray(task["delta"]), mean, std)
-                returns.append(run_rollout(env, task["env_seed"], policy).total_return)
+                policy = LinearPolicy(theta + sign * nu * np.asarray(task.delta), mean, std)
+                returns.append(run_rollout(env, task.env_seed, policy).total_return)
         return {"wall_s": time.perf_counter() - start, "returns": returns}
 
     def growth(self, overrides: dict[str, Any], seeds: list[int]) -> dict[str, float]:

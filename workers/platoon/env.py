@@ -19,18 +19,17 @@ from typing import Any
 import numpy as np
 
 from ars_dist.config import Config
-from ars_workers.platoon import demand, glosa
+from ars_workers.platoon import accounting, demand, glosa
 from ars_workers.platoon import scenario as scenario_mod
+from ars_workers.platoon.accounting import VehicleLedger
 from ars_workers.platoon.idm import idm_acceleration
 from ars_workers.platoon.observation import ObservationLayout
 from ars_workers.platoon.sumo_home import binary, ensure_sumo_home
 
 EGO_ID = "cav"
-STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped
 # Warm slot w of `workers.prewarmed_states` takes its pre-load from this seed + w; only training
 # episodes use warm slots, so no evaluation episode ever starts from a training pre-load.
 PREWARM_SEED_BASE = 50_000
-MOVING_SPEED = 1.0  # m/s: "having moved" — so creeping up to a red light is one stop, not several
 # idm: the ARS ego's null action (ã = +∞, so a = a_IDM of eq. 1–2 with the stop-line rule): the IDM row.
 # sumo_idm: the ego driven by SUMO's own IDM instead (its own junction logic and integration).
 EGO_MODES = ("policy", "idm", "glosa", "sumo_idm")
@@ -65,42 +64,11 @@ def hdv_id(i: int) -> str:
 
 
 @dataclass
-class _Vehicle:
-    """Episode accounting of one platoon vehicle."""
-
-    vid: str
-    scheduled_depart: float  # t_0 of eq. 15: the platoon's start + i·headway, so insertion waits are delay
-    depart: float | None = None  # when SUMO actually inserted it
-    cross: float | None = None
-    energy_wh: float = 0.0
-    battery_wh: float | None = None
-    cross_signal: str = ""
-    stops: int = 0
-    moving: bool = False
-    window_closed: bool = False  # past the energy window (mdp.energy_after_line beyond the stop line)
-    odometer_at_cross: float = 0.0
-    # per decision step, for the distributed rewards
-    step_energy_wh: float = 0.0
-    last_pos: float = 0.0
-    step_distance: float = 0.0
-    step_time: float = 0.0  # time since its scheduled departure spent before the stop line
-
-    @property
-    def active(self) -> bool:
-        return self.depart is not None and self.cross is None
-
-    @property
-    def metered(self) -> bool:
-        """Inside its energy window: departed, not yet past the window's end."""
-        return self.depart is not None and not self.window_closed
-
-
-@dataclass
 class _Episode:
     seed: int
     preload_s: float
     ego_mode: str
-    vehicles: list[_Vehicle]
+    vehicles: list[VehicleLedger]
     cap_time: float
     overrides: int = 0
     emergency_brakes: int = 0
@@ -267,7 +235,7 @@ class PlatoonEnv:
                 vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
                 departSpeed=depart_speed,
             )
-            vehicles.append(_Vehicle(vid, depart))
+            vehicles.append(VehicleLedger(vid, depart))
         self._ep = _Episode(
             seed=seed, preload_s=preload, ego_mode=ego_mode, vehicles=vehicles,
             cap_time=t0 + self.config.mdp.horizon, records=[] if self.record_steps else None,
@@ -304,33 +272,11 @@ class PlatoonEnv:
                 break
         ep.decisions += 1
         done = bool(ep.ended_by)
-        w = mdp.weights
-        if mdp.reward == "distributed":
-            # Σ over the episode: −ω1·e_i − ω2·(t_f − t_0 − L/V_max), the episodic return, paid as it accrues
-            reward = sum(-w.energy * v.step_energy_wh - w.delay * (v.step_time - v.step_distance / self.vmax)
-                         for v in ep.vehicles)
-        elif mdp.reward == "distributed_distance":
-            reward = sum(-w.energy * v.step_energy_wh + w.delay * v.step_distance / self.vmax for v in ep.vehicles)
-        else:
-            reward = 0.0
-        # zeroed after use, not before: what accrued in reset() (the ego's insertion) counts in step one
-        for veh in ep.vehicles:
-            veh.step_energy_wh = 0.0
-            veh.step_distance = 0.0
-            veh.step_time = 0.0
+        reward = accounting.decision_reward(mdp, ep.vehicles, self.vmax)  # the reward: see accounting
         info: dict[str, Any] = {}
         if done:
-            terminal, info = self._episode_info()
-            if mdp.reward == "episodic":
-                reward = terminal
-            else:
-                # both distributed rewards still pay the cut-off penalty, so every reward sees it
-                uncrossed = [v for v in ep.vehicles if v.cross is None]
-                reward -= w.delay * mdp.incomplete_delay_penalty * len(uncrossed)
-                if mdp.reward == "distributed":
-                    # eq. 15 at a cut subtracts the whole free-flow time L/V_max from the time spent; the
-                    # steps credited only the distance covered, so the rest is credited here
-                    reward += w.delay * sum(self.lane_length - v.last_pos for v in uncrossed) / self.vmax
+            episodic, info = self._episode_info()
+            reward = accounting.final_reward(mdp, ep.vehicles, reward, episodic, self.lane_length, self.vmax)
         ep.reward_sum += reward
         obs = self._observe()
         if ep.decision_records is not None:
@@ -474,12 +420,7 @@ class PlatoonEnv:
             veh.step_energy_wh += energy
             if sim.vehicle.getAcceleration(veh.vid) < -decel_limit - 1e-6:
                 ep.emergency_brakes += 1
-            speed = sim.vehicle.getSpeed(veh.vid)
-            if speed < STOP_SPEED and veh.moving:
-                veh.stops += 1
-                veh.moving = False
-            elif speed >= MOVING_SPEED:
-                veh.moving = True
+            veh.count_stop(sim.vehicle.getSpeed(veh.vid))
             if sim.vehicle.getRoadID(veh.vid) == approach:
                 pos = sim.vehicle.getLanePosition(veh.vid)
                 veh.step_distance += pos - veh.last_pos
@@ -495,7 +436,7 @@ class PlatoonEnv:
                 if veh.vid == EGO_ID:
                     self._ego_crossed = True
 
-    def _close_window(self, veh: _Vehicle) -> None:
+    def _close_window(self, veh: VehicleLedger) -> None:
         """End of the energy window: read SUMO's battery device there (the accounting check)."""
         sim = self._sim
         consumed = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyConsumed"))
@@ -551,23 +492,8 @@ class PlatoonEnv:
     def _episode_info(self) -> tuple[float, dict[str, Any]]:
         """Per-vehicle e_i, d_i (eq. 14–15) and the episode totals; returns (ER reward, info)."""
         ep = self._current()
-        mdp = self.config.mdp
         end = self._sim.simulation.getTime()
-        free_flow = self.lane_length / self.vmax
-        rows: list[dict[str, Any]] = []
-        reward = 0.0
-        for veh in ep.vehicles:
-            crossed = veh.cross is not None
-            cross = veh.cross if veh.cross is not None else end
-            # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
-            delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
-            reward += -mdp.weights.energy * veh.energy_wh - mdp.weights.delay * delay
-            rows.append({
-                "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,
-                "scheduled_depart_s": veh.scheduled_depart,
-                "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
-                "cross_signal": veh.cross_signal, "stops": veh.stops,
-            })
+        reward, rows = accounting.episode_rows(self.config.mdp, ep.vehicles, end, self.lane_length, self.vmax)
         count = len(rows)
         info = {
             "env_seed": ep.seed,

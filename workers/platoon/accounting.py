@@ -1,0 +1,113 @@
+"""Episode accounting of the platoon and the reward (paper eq. 14–16): each vehicle's ledger (energy,
+delay, the per-decision increments) and every reward the MDP pays, read top to bottom in one place.
+Pure Python: the env fills the ledgers from SUMO each step; nothing here calls SUMO.
+
+- `episodic` (ER, the paper's): 0 every decision, R = Σ_i −ω1·e_i − ω2·d_i at the end.
+- `distributed` (DR): the same sum paid as it accrues — per decision Σ_i −ω1·Δe_i − ω2·(Δt_i − Δx_i/V_max);
+  at a cut the free-flow time of the distance still to go is credited, so Σ DR = ER exactly.
+- `distributed_distance`: the literal reading of the paper's distance term, Σ_i −ω1·Δe_i + ω2·Δx_i/V_max.
+Every reward charges ω2 · `mdp.incomplete_delay_penalty` per vehicle not across at a cut.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from ars_dist.config import Mdp
+
+STOP_SPEED = 0.1  # m/s: below it after having moved, a vehicle has stopped
+MOVING_SPEED = 1.0  # m/s: "having moved" — so creeping up to a red light is one stop, not several
+
+
+@dataclass
+class VehicleLedger:
+    """Episode accounting of one platoon vehicle."""
+
+    vid: str
+    scheduled_depart: float  # t_0 of eq. 15: the platoon's start + i·headway, so insertion waits are delay
+    depart: float | None = None  # when SUMO actually inserted it
+    cross: float | None = None
+    energy_wh: float = 0.0
+    battery_wh: float | None = None
+    cross_signal: str = ""
+    stops: int = 0
+    moving: bool = False
+    window_closed: bool = False  # past the energy window (mdp.energy_after_line beyond the stop line)
+    odometer_at_cross: float = 0.0
+    # per decision step, for the distributed rewards
+    step_energy_wh: float = 0.0
+    last_pos: float = 0.0
+    step_distance: float = 0.0
+    step_time: float = 0.0  # time since its scheduled departure spent before the stop line
+
+    @property
+    def active(self) -> bool:
+        return self.depart is not None and self.cross is None
+
+    @property
+    def metered(self) -> bool:
+        """Inside its energy window: departed, not yet past the window's end."""
+        return self.depart is not None and not self.window_closed
+
+    def count_stop(self, speed: float) -> None:
+        if speed < STOP_SPEED and self.moving:
+            self.stops += 1
+            self.moving = False
+        elif speed >= MOVING_SPEED:
+            self.moving = True
+
+
+def decision_reward(mdp: Mdp, vehicles: Sequence[VehicleLedger], vmax: float) -> float:
+    """What a decision step pays before any end-of-episode term (0 for ER); then starts the next step's
+    increments (zeroed after use, not before: what accrued in reset(), the ego's insertion, counts in step one)."""
+    w = mdp.weights
+    if mdp.reward == "distributed":
+        # Σ over the episode: −ω1·e_i − ω2·(t_f − t_0 − L/V_max), the episodic return, paid as it accrues
+        reward = sum(-w.energy * v.step_energy_wh - w.delay * (v.step_time - v.step_distance / vmax) for v in vehicles)
+    elif mdp.reward == "distributed_distance":
+        reward = sum(-w.energy * v.step_energy_wh + w.delay * v.step_distance / vmax for v in vehicles)
+    else:
+        reward = 0.0
+    for veh in vehicles:
+        veh.step_energy_wh = 0.0
+        veh.step_distance = 0.0
+        veh.step_time = 0.0
+    return reward
+
+
+def final_reward(mdp: Mdp, vehicles: Sequence[VehicleLedger], paid: float, episodic: float, lane_length: float,
+                 vmax: float) -> float:
+    """The last decision's reward: ER's whole return, or the distributed rewards' `paid` plus their cut terms."""
+    if mdp.reward == "episodic":
+        return episodic
+    w = mdp.weights
+    uncrossed = [v for v in vehicles if v.cross is None]
+    paid -= w.delay * mdp.incomplete_delay_penalty * len(uncrossed)
+    if mdp.reward == "distributed":
+        # eq. 15 at a cut subtracts the whole free-flow time L/V_max from the time spent; the steps
+        # credited only the distance covered, so the rest is credited here
+        paid += w.delay * sum(lane_length - v.last_pos for v in uncrossed) / vmax
+    return paid
+
+
+def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_length: float,
+                 vmax: float) -> tuple[float, list[dict[str, Any]]]:
+    """Per-vehicle e_i and d_i (eq. 14–15) and the episodic return R = Σ_i −ω1·e_i − ω2·d_i (eq. 16)."""
+    free_flow = lane_length / vmax
+    rows: list[dict[str, Any]] = []
+    reward = 0.0
+    for veh in vehicles:
+        crossed = veh.cross is not None
+        cross = veh.cross if veh.cross is not None else end
+        # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
+        delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
+        reward += -mdp.weights.energy * veh.energy_wh - mdp.weights.delay * delay
+        rows.append({
+            "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,
+            "scheduled_depart_s": veh.scheduled_depart,
+            "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
+            "cross_signal": veh.cross_signal, "stops": veh.stops,
+        })
+    return reward, rows
