@@ -99,3 +99,20 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
 def test_other_results_name_an_existing_commit_and_their_command(path: Path) -> None:
     prov = json.loads(path.read_text())
     assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"] and prov["wall_s"] > 0
+
+
+def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
+    sweep = tmp_path / "runs" / "s"
+    run = sweep / "cells" / "seed=0" / "run"
+    (run / "checkpoints").mkdir(parents=True)
+    for name in ("results.json", "results.csv", "results.md", "provenance.json"):
+        (sweep / name).write_text(name)
+    (run / "config.yaml").write_text("name: s\n")
+    (run / "policy.npz").write_bytes(b"PK")
+    (run / "checkpoints" / "big.bin").write_bytes(b"x" * 100)
+    (sweep / "cells" / "seed=0" / "result.json").write_text("{}")
+    results_tables.publish(sweep, tmp_path / "results" / "s")
+    got = sorted(str(p.relative_to(tmp_path / "results" / "s")) for p in (tmp_path / "results" / "s").rglob("*")
+                 if p.is_file())
+    assert got == ["cells/seed=0/config.yaml", "cells/seed=0/policy.npz", "cells/seed=0/result.json",
+                   "provenance.json", "results.csv", "results.json", "results.md"]

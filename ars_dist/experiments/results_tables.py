@@ -211,13 +211,15 @@ def blocks(readme: Path) -> list[tuple[str, str, str]]:
 
 def publish(sweep_dir: Path, dest: Path) -> None:
     """Copy a finished sweep's small files into `results/NAME`: tables, provenance, each cell's resolved
-    config, report figures (no checkpoints, no MCAP)."""
+    config, result (with its own provenance) and final policy, report figures (no checkpoints, no MCAP)."""
     dest.mkdir(parents=True, exist_ok=True)
     for name in ("results.json", "results.csv", "results.md", "provenance.json"):
         shutil.copy2(sweep_dir / name, dest / name)
     for cell in sorted((sweep_dir / "cells").iterdir()):
         (dest / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
-        shutil.copy2(cell / "run" / "config.yaml", dest / "cells" / cell.name / "config.yaml")
+        for source in (cell / "run" / "config.yaml", cell / "run" / "policy.npz", cell / "result.json"):
+            if source.exists():
+                shutil.copy2(source, dest / "cells" / cell.name / source.name)
     for png in sorted((sweep_dir / "report").glob("*.png")) if (sweep_dir / "report").is_dir() else []:
         (dest / "report").mkdir(exist_ok=True)
         shutil.copy2(png, dest / "report" / png.name)
