@@ -22,6 +22,7 @@ from ars_dist.config import Config
 from ars_workers.platoon import accounting, demand, glosa
 from ars_workers.platoon import scenario as scenario_mod
 from ars_workers.platoon.accounting import VehicleLedger
+from ars_workers.platoon.ego_control import ego_acceleration
 from ars_workers.platoon.idm import idm_acceleration
 from ars_workers.platoon.observation import ObservationLayout
 from ars_workers.platoon.sumo_home import binary, ensure_sumo_home
@@ -327,7 +328,7 @@ class PlatoonEnv:
         return self._sim.trafficlight.getRedYellowGreenState(scenario_mod.TLS_ID)[self._ego_link]
 
     def _command_ego(self, a_tilde: float, link_state: str) -> dict[str, float] | None:
-        """Apply a = min(ã, a_IDM) as a speed command; returns the step record."""
+        """Apply a = min(ã, a_IDM) (`ego_control`) as a speed command; returns the step record."""
         sim = self._sim
         ep = self._current()
         mdp = self.config.mdp
@@ -335,22 +336,10 @@ class PlatoonEnv:
         if ep.last_command is not None and abs(v - ep.last_command) > 1e-6:
             ep.overrides += 1  # SUMO's safety layer changed what we commanded last step
         leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x)
-        a_idm = idm_acceleration(
-            v, self.vmax,
-            None if not leader or not leader[0] else leader[1] + self.config.scenario.idm.min_gap,
-            v - (sim.vehicle.getSpeed(leader[0]) if leader and leader[0] else 0.0),
-            **self._idm,
-        )
-        d = None
-        if not self._ego_crossed:
-            d = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
-            can_stop = v * v <= 2.0 * abs(mdp.a_min) * max(d, 1e-9)
-            if link_state in "ryu" and can_stop:
-                a_idm = min(a_idm, idm_acceleration(v, self.vmax, d, v, **self._idm))
-            a = min(a_tilde, a_idm)
-        else:
-            a = a_idm  # past the line the policy no longer acts; the ego drives IDM
-        a = min(max(a, mdp.a_min), mdp.a_max)
+        gap = None if not leader or not leader[0] else leader[1] + self.config.scenario.idm.min_gap
+        dv = v - (sim.vehicle.getSpeed(leader[0]) if leader and leader[0] else 0.0)
+        d = None if self._ego_crossed else self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
+        a_idm, a = ego_acceleration(a_tilde, v, self.vmax, gap, dv, d, link_state, mdp, self._idm)
         v_cmd = min(max(v + a * self.dt, 0.0), self.vmax)
         sim.vehicle.setSpeed(EGO_ID, v_cmd)
         ep.last_command = v_cmd
