@@ -23,22 +23,22 @@ from ars_workers.rollouts import run_rollout
 
 def _raw_idm_episode(env: PlatoonEnv, seed: int) -> tuple[float, int]:
     """The same IDM episode with SUMO alone: load, pre-load, insert; per step only the query that ends it."""
-    sim = env._sim
+    sim = env.simulation
     sc = env.config.scenario
     start = time.perf_counter()
     preload_rng, demand_rng = demand.episode_rngs(seed)
     preload = demand.preload_time(preload_rng, sc)
     arrivals = demand.background(demand_rng, sc, until=preload + env.config.mdp.horizon)
-    env._load(seed)
+    env.load_simulation(seed)
     for a in arrivals:
         if a.depart <= preload:
-            env._add_background(a)
+            env.add_background(a)
     sim.simulationStep(preload)
     t0 = preload  # the platoon's start, as in PlatoonEnv.reset
     arrivals = demand.hold_back(arrivals, "W", t0, t0 + (env.n + 1) * sc.platoon.headway, env.dt)
     for a in arrivals:
         if a.depart > preload:
-            env._add_background(a)
+            env.add_background(a)
     ids = [EGO_ID] + [hdv_id(i) for i in range(1, env.n + 1)]
     for i, vid in enumerate(ids):
         sim.vehicle.add(vid, "r_W_E", typeID="cav_idm" if i == 0 else "hdv",

@@ -144,7 +144,13 @@ class PlatoonEnv:
             "--save-state.rng", "true",
         ]
 
-    def _load(self, seed: int) -> None:
+    @property
+    def simulation(self) -> Any:
+        """The libsumo (or TraCI) module this env drives, for code that reads SUMO directly (benchmarks)."""
+        return self._sim
+
+    def load_simulation(self, seed: int) -> None:
+        """(Re)load the scenario in this process's simulation, seeded: the first step of every episode."""
         args = self._sumo_args(seed)
         try:
             # libsumo holds one simulation per process: reuse it if another env in this process started it
@@ -164,7 +170,8 @@ class PlatoonEnv:
                 f"SUMO failed to start on {self.files.directory}: {said or err}"
             ) from None
 
-    def _add_background(self, a: demand.Arrival) -> None:
+    def add_background(self, a: demand.Arrival) -> None:
+        """Insert one background arrival, as every episode does (also used by the raw-SUMO benchmark)."""
         self._sim.vehicle.add(a.vid, a.route, typeID="bg", depart=repr(a.depart), departLane="first",
                               departPos="base", departSpeed="max")
 
@@ -174,14 +181,14 @@ class PlatoonEnv:
         simulating it again: bit-identical, because the state keeps 17 digits and it is loaded into a
         freshly loaded simulation."""
         sim = self._sim
-        self._load(seed)
+        self.load_simulation(seed)
         key = (preload_seed, preload)
         saved = self._saved_states.get(key)
         if self.share_preload and saved is not None:
             sim.simulation.loadState(str(saved))
             return
         for a in arrivals:
-            self._add_background(a)
+            self.add_background(a)
         if preload > 0:  # simulationStep(0) would still make one step
             sim.simulationStep(preload)
         if self.share_preload:
@@ -224,7 +231,7 @@ class PlatoonEnv:
                                     self.dt)
         for a in arrivals:
             if a.depart > preload:
-                self._add_background(a)
+                self.add_background(a)
         route = f"r_{scenario_mod.EGO_APPROACH}_{scenario_mod.EGO_EXIT}"
         depart_speed = depart_speed_arg(sc.platoon.depart_speed)
         ids = [EGO_ID] + [hdv_id(i) for i in range(1, self.n + 1)]

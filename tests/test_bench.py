@@ -1,0 +1,20 @@
+"""`ars-dist bench` on a small config: every measurement runs, and its built-in equality checks hold
+(the TraCI env gives libsumo's episodes; the paper-style TraCI loop gives the pool's returns). Ratios
+are reported, never asserted: timings belong to the benchmark, not to tests."""
+
+from __future__ import annotations
+
+import pytest
+
+from ars_dist.config import Config
+from ars_dist.experiments import bench
+
+
+@pytest.mark.slow
+def test_bench_runs_and_its_equality_checks_hold(ray_local) -> None:
+    config = Config().replace(**{"ars.directions": 2, "ars.top_directions": 2, "scenario.platoon.hdvs": 1, "logging.mcap": "none"})
+    out = bench.run(config, episodes=1, iterations=1)
+    assert out["traci_identical_to_libsumo"] is True
+    assert out["traci_loop_same_returns"] is True
+    assert set(out["iteration_rollout_wall_s"]) == {"1", "2"} and out["directions"] == 2
+    assert set(out["goals"]) >= {"env_over_raw<=1.25", "driver_overhead<=0.03"}
