@@ -12,7 +12,8 @@ from ars_dist.experiments import bench
 
 @pytest.mark.slow
 def test_bench_runs_and_its_equality_checks_hold(ray_local) -> None:
-    config = Config().replace(**{"ars.directions": 2, "ars.top_directions": 2, "scenario.platoon.hdvs": 1, "logging.mcap": "none"})
+    config = Config().replace(**{"ars.directions": 2, "ars.top_directions": 2, "scenario.platoon.hdvs": 1,
+                                 "logging.mcap": "none"})
     out = bench.run(config, episodes=1, iterations=1)
     assert out["traci_identical_to_libsumo"] is True
     assert out["traci_loop_same_returns"] is True
