@@ -99,7 +99,8 @@ def evaluate(model: Any, vec_normalize: Any, env: Any, seeds: list[int]) -> dict
     return {"return": float(np.mean(returns)), "crossed": crossed, "episodes": len(seeds)}
 
 
-def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: float | None) -> Any:
+def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: float | None,
+          gae_lambda: float = 0.95) -> Any:
     from stable_baselines3 import DDPG, PPO, TD3
     from stable_baselines3.common.noise import NormalActionNoise
 
@@ -107,7 +108,7 @@ def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: floa
     if learning_rate is not None:
         common["learning_rate"] = learning_rate
     if algo == "ppo":
-        return PPO("MlpPolicy", vec, n_steps=2048, batch_size=64, **common)
+        return PPO("MlpPolicy", vec, n_steps=2048, batch_size=64, gae_lambda=gae_lambda, **common)
     span = config.mdp.a_max - config.mdp.a_min
     noise = NormalActionNoise(np.zeros(1), np.array([0.1 * span]))  # 10 % of the action range
     cls = DDPG if algo == "ddpg" else TD3
@@ -122,6 +123,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--timesteps", type=int, default=50000, help="decision steps to train (default 50000)")
     p.add_argument("--gamma", type=float, default=0.99, help="discount (ARS sums the episode undiscounted)")
     p.add_argument("--learning-rate", type=float, help="default: SB3's for the algorithm")
+    p.add_argument("--gae-lambda", type=float, default=0.95,
+                   help="PPO's GAE λ (SB3's 0.95; 1 with --gamma 1: Monte-Carlo advantages of the undiscounted return)")
     p.add_argument("--eval-every", type=int, default=25000, help="validation evaluation period (env steps)")
     p.add_argument("--eval-episodes", type=int,
                    help="validation episodes per evaluation (default eval.episodes: the seeds ARS's evaluations use)")
@@ -139,6 +142,8 @@ def main(argv: list[str] | None = None) -> int:
                                                           ("eval-episodes", args.eval_episodes)) if v < 1]
     if not 0 < args.gamma <= 1:
         problems.append("--gamma must be in (0, 1]")
+    if not 0 <= args.gae_lambda <= 1:
+        problems.append("--gae-lambda must be in [0, 1]")
     if not mlp_policy.LABEL_PATTERN.match(label):
         problems.append(f"--label must match {mlp_policy.LABEL_PATTERN.pattern}")
     if problems:
@@ -162,7 +167,7 @@ def main(argv: list[str] | None = None) -> int:
     vec = VecNormalize(DummyVecEnv([lambda: monitor]), norm_obs=True, norm_reward=True, clip_obs=10.0,
                        gamma=args.gamma)
     vec.seed(config.seed)
-    model = build(args.algo, vec, config, args.gamma, args.learning_rate)
+    model = build(args.algo, vec, config, args.gamma, args.learning_rate, args.gae_lambda)
     seeds = [config.eval.seeds_from + i for i in range(args.eval_episodes)]
     if seeds[-1] > config.seeds.validation[1]:
         print(f"error: --eval-episodes {args.eval_episodes} from eval.seeds_from runs past the validation range",
@@ -207,6 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     mlp_files.save(policy_path, spec)
     returns = monitor.get_episode_rewards()  # the Monitor's: raw, not normalised, returns
     summary = {"algo": args.algo, "label": label, "timesteps": args.timesteps, "gamma": args.gamma,
+               "gae_lambda": args.gae_lambda if args.algo == "ppo" else None,
                "learning_rate": args.learning_rate, "episodes": len(returns),
                "last_10_returns_mean": float(np.mean(returns[-10:])) if returns else None,
                "final_validation": evaluate(model, vec, eval_env, seeds),
