@@ -207,5 +207,7 @@ def test_the_envs_satisfy_the_env_protocol() -> None:
         assert isinstance(platoon, Env) and isinstance(platoon, PlatoonEnv)
         assert isinstance(ToyLinearEnv(), Env) and isinstance(resolve("ars_workers.examples.toy_env:make")(None), Env)
         assert not isinstance(object(), Env)
+        # a config written before the package layout (worker side installed as `workers`) still resolves
+        assert resolve("workers.toy_env:make") is resolve("ars_workers.examples.toy_env:make")
     finally:
         platoon.close()
