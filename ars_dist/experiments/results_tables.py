@@ -194,7 +194,29 @@ def bench_growth_table(path: Path) -> str:
     return "\n".join(lines).rstrip()
 
 
-KINDS = {"bench": bench_table, "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
+def drl_tuning_table(folder: Path) -> str:
+    """The deep-RL baselines' tuning runs (one `drl_baseline` folder each under `folder`): their settings,
+    budget, wall time and validation score — the best along the curve and the final one."""
+    lines = ["| run | algo | reward | γ | GAE λ | env steps | train wall (s) | best validation return (across) "
+             "| final validation return (across) |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+    for run in sorted(p for p in folder.iterdir() if (p / "training.json").is_file()):
+        doc = _load(run / "training.json")
+        curve = [json.loads(line) for line in (run / "curve.jsonl").read_text().splitlines() if line.strip()]
+        best = max(curve, key=lambda r: r["validation"]["return"])["validation"] if curve else None
+        final = doc["final_validation"]
+        lam = doc.get("gae_lambda", 0.95 if doc["algo"] == "ppo" else None)
+
+        def score(v: dict[str, Any] | None) -> str:
+            return "–" if v is None else f"{v['return']:.1f} ({v['crossed']}/{v['episodes']})"
+
+        lines.append(f"| {run.name} | {doc['algo']} | {doc['config']['mdp']['reward']} | {doc['gamma']:g} | "
+                     f"{'–' if lam is None else f'{lam:g}'} | {doc['timesteps']} | "
+                     f"{curve[-1]['train_wall_s'] if curve else float('nan'):.0f} | {score(best)} | {score(final)} |")
+    return "\n".join(lines)
+
+
+KINDS = {"bench": bench_table, "drl_tuning": drl_tuning_table, "bench_growth": bench_growth_table,
+         "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
 
 
