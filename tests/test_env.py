@@ -211,3 +211,16 @@ def test_the_envs_satisfy_the_env_protocol() -> None:
         assert resolve("workers.toy_env:make") is resolve("ars_workers.examples.toy_env:make")
     finally:
         platoon.close()
+
+
+def test_an_episode_reloaded_by_another_env_is_refused(make_env) -> None:
+    """Two envs in one process share libsumo's one simulation: stepping an episode after the other env's
+    reset would run on the other's state, so it raises instead."""
+    first, second = make_env(), make_env()
+    first.reset(100000)
+    second.reset(100001)
+    with pytest.raises(RuntimeError, match="reloaded the libsumo simulation"):
+        first.step(0.0)
+    second.step(0.0)  # the env that holds the simulation goes on
+    first.reset(100002)  # a new episode takes the simulation back
+    first.step(0.0)

@@ -162,7 +162,9 @@ def main(argv: list[str] | None = None) -> int:
     torch.set_num_threads(1)  # a small MLP: threads only fight the simulation for the cores
     args.out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
-    train_env, eval_env = PlatoonGymEnv(config), PlatoonGymEnv(config)
+    # The evaluation env gets its own SUMO process (TraCI, identical episodes): on the process's one
+    # libsumo simulation its episodes would reload the training episode in progress.
+    train_env, eval_env = PlatoonGymEnv(config), PlatoonGymEnv(config.replace(**{"workers.backend": "traci"}))
     monitor = Monitor(train_env)
     vec = VecNormalize(DummyVecEnv([lambda: monitor]), norm_obs=True, norm_reward=True, clip_obs=10.0,
                        gamma=args.gamma)

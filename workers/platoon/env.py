@@ -7,6 +7,7 @@ for one decision interval, applying a = min(ã, a_IDM) every SUMO step (eq. 12�
 
 from __future__ import annotations
 
+import itertools
 import math
 import os
 import shutil
@@ -36,6 +37,12 @@ PREWARM_SEED_BASE = 50_000
 EGO_MODES = ("policy", "idm", "glosa", "sumo_idm")
 # Observation fill values for a platoon HDV (eq. 5): before it departs it reports (0, 0); after it has
 # crossed the stop line it reports (L, V_max), i.e. "at the line, at free speed".
+
+
+# Which env's episode this process's one libsumo simulation holds. Another env's reset reloads it, and an
+# episode stepped after that would run on the other env's state without any error from SUMO.
+_libsumo_holder: list[int] = [0]
+_env_tokens = itertools.count(1)
 
 
 def _private_workdir() -> Path:
@@ -117,6 +124,7 @@ class PlatoonEnv:
         self._cleanup = weakref.finalize(self, shutil.rmtree, self._workdir, True)
         self._error_log = self._workdir / "sumo-errors.log"
         self._started = False
+        self._token = next(_env_tokens)
         self.share_preload = True
         self._saved_states: dict[tuple[int, float], Path] = {}  # (pre-load seed, t_p) → saved state
         self._saved_preload: tuple[int, float] | None = None  # the last one saved
@@ -154,6 +162,8 @@ class PlatoonEnv:
         args = self._sumo_args(seed)
         try:
             # libsumo holds one simulation per process: reuse it if another env in this process started it
+            if self.backend == "libsumo":
+                _libsumo_holder[0] = self._token
             if self._started or (self.backend == "libsumo" and self._sim.simulation.isLoaded()):
                 self._sim.load(args)
             elif self.backend == "libsumo":
@@ -266,6 +276,9 @@ class PlatoonEnv:
         ep = self._ep
         if ep is None or ep.ended_by:
             raise RuntimeError("step() called before reset() or after the episode ended")
+        if self.backend == "libsumo" and _libsumo_holder[0] != self._token:
+            raise RuntimeError("another env in this process reloaded the libsumo simulation during this episode: "
+                               "one episode at a time per process (a second env can use workers.backend: traci)")
         mdp = self.config.mdp
         if ep.ego_mode == "idm":
             action = math.inf  # the null action: the ego is the Python IDM of eq. 1–2
