@@ -175,3 +175,18 @@ def test_paired_differences_vs_glosa_by_hand() -> None:
     assert out["ars_minus_glosa_energy_wh"] == pytest.approx(-9.5)  # the cut episode has no energy to compare
     assert out["ars_minus_glosa_energy_wh_ci95"] == pytest.approx(12.706 * np.sqrt(0.5) / np.sqrt(2))  # std √½
     assert out["ars_minus_glosa_delay_s"] == pytest.approx((1.0 + 0.0 + 840.0) / 3)
+
+
+def test_weight_curves_from_the_committed_table3(tmp_path) -> None:
+    """Fig. 10 from results/table3_seed0: the series are the table's numbers, sorted by ω1/ω2."""
+    doc = json.loads((Path(__file__).resolve().parents[1] / "results/table3_seed0/results.json").read_text())
+    ars = report.weight_series(doc["cells"], "ars", "energy_per_vehicle_wh")
+    assert [r for r, _ in ars] == sorted(r for r, _ in ars) and len(ars) == 11
+    assert ars[0][0] == pytest.approx(1 / 6) and ars[-1][0] == 6.0
+    assert ars[-1][1]["mean"] == pytest.approx(31.52, abs=0.005)  # the table's ω 6/1 row
+    assert ars[-1][1]["ci95"] == pytest.approx(0.21, abs=0.005)
+    delay = dict(report.weight_series(doc["cells"], "glosa", "delay_per_vehicle_s"))
+    assert delay[1.0]["mean"] == pytest.approx(61.41, abs=0.005)
+    report.weight_curves(doc["cells"], ["ars", "idm", "glosa"], tmp_path / "weights.png")
+    assert _png_size(tmp_path / "weights.png") == (1100, 420)
+    assert report._ratio_label(0.25) == "1/4" and report._ratio_label(3.0) == "3/1"

@@ -204,6 +204,53 @@ def distributions(groups: dict[str, list[dict[str, Any]]], controllers: list[str
     plt.close(fig)
 
 
+def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> list[tuple[float, dict[str, Any]]]:
+    """(ω1/ω2, spread) per weights grid point, sorted by ω1/ω2: the mean and 95 % CI of `key` over every
+    evaluation episode of every training seed at that point (energy without the cut episodes, as the
+    tables; delay with them)."""
+    pooled: dict[float, list[float]] = {}
+    for cell in cells:
+        w = cell["values"]["mdp.weights"]
+        values = pooled.setdefault(w["energy"] / w["delay"], [])
+        values += [e[key] for e in cell["controllers"].get(controller, {}).get("episodes", [])
+                   if e.get(key) is not None and (key != "energy_per_vehicle_wh" or evaluation.crossed(e))]
+    return [(ratio, evaluation.spread(v)) for ratio, v in sorted(pooled.items()) if v]
+
+
+def _ratio_label(ratio: float) -> str:
+    return f"{ratio:g}/1" if ratio >= 1 else f"1/{1 / ratio:g}"
+
+
+def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Path) -> None:
+    """Paper Fig. 10: delay and energy per vehicle against ω1/ω2 (log axis), one line per controller
+    with its 95 % CI band over the pooled evaluation episodes."""
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    ticks: list[float] = []
+    for ax, key, label in ((axes[0], "delay_per_vehicle_s", "delay per vehicle (s)"),
+                           (axes[1], "energy_per_vehicle_wh", "energy per vehicle (Wh)")):
+        for c in controllers:
+            series = weight_series(cells, c, key)
+            x = np.array([r for r, _ in series])
+            mean = np.array([s["mean"] for _, s in series], dtype=float)
+            ci = np.array([s["ci95"] or 0.0 for _, s in series], dtype=float)
+            colour = {"idm": "#7f7f7f", "glosa": "#ff7f0e"}.get(c)
+            (line,) = ax.plot(x, mean, marker="o", ms=3, lw=1.3, label=c, color=colour)
+            ax.fill_between(x, mean - ci, mean + ci, alpha=0.2, color=line.get_color())
+            ticks = sorted(set(ticks) | set(x.tolist()))
+        ax.set_xscale("log")
+        ax.set_xticks(ticks, [_ratio_label(t) for t in ticks], fontsize=7)
+        ax.minorticks_off()
+        ax.set_xlabel("ω1/ω2 (energy/delay)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("against the weights (band: 95 % CI over the evaluation episodes of all training seeds)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=FIG_DPI)
+    plt.close(fig)
+
+
 def _ars_curve(run_dir: Path) -> tuple[list[int], list[float], list[float]]:
     """(decision steps so far, training wall-clock so far, validation return) at ARS's evaluations."""
     steps, walls, values, total = [], [], [], 0
@@ -297,6 +344,9 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
     controllers = [c for c in ("ars", "idm", "glosa") if any(f"{c}_energy_wh" in r for r in doc["rows"])]
     grid_bars(doc["rows"], controllers, out / "grid.png")
     distributions(groups, controllers, out / "distributions.png")
+    by_weights = all("mdp.weights" in c["values"] for c in doc["cells"])
+    if by_weights:
+        weight_curves(doc["cells"], controllers, out / "weights.png")
     # Time–space: the first training seed of up to three groups (first, middle, last), each next to IDM
     # in its own scenario, on the first evaluation seed.
     names = list(groups)
@@ -314,6 +364,8 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
         "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
         "## Controllers per grid point", "", "![controllers per grid point](grid.png)", "",
         "## Distributions over the evaluation episodes", "", "![distributions](distributions.png)", "",
+        *(["## Delay and energy against the weights", "", "![against the weights](weights.png)", ""]
+          if by_weights else []),
         f"## Time–space diagrams (first training seed of {', '.join(picked)}; evaluation seed {seed})", "",
         "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",
         "![time-space](timespace.png)", "",
