@@ -115,14 +115,18 @@ def test_cli_policy_errors(tmp_path: Path) -> None:
     assert not json_out.exists()
 
 
-@pytest.mark.parametrize("algo", ["ppo", "td3"])
-def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str) -> None:
+DDPG_KNOBS = ["--net-arch", "32,32", "--train-freq", "4", "--gradient-steps", "2"]
+
+
+@pytest.mark.parametrize(("algo", "extra"), [("ppo", []), ("td3", []), ("ddpg", DDPG_KNOBS)])
+def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str, extra: list[str]) -> None:
     pytest.importorskip("stable_baselines3")
     from ars_workers.examples import drl_baseline
 
     out = tmp_path / algo
     code = drl_baseline.main([str(CONFIGS / "quickstart.yaml"), "--set", "scenario.platoon.hdvs=1", "--algo", algo,
-                              "--timesteps", "600", "--eval-every", "300", "--eval-episodes", "1", "--out", str(out)])
+                              "--timesteps", "600", "--eval-every", "300", "--eval-episodes", "1",
+                              "--out", str(out), *extra])
     assert code == 0
     summary = json.loads((out / "training.json").read_text())
     assert summary["timesteps"] == 600 and summary["episodes"] >= 1 and summary["algo"] == algo
@@ -134,6 +138,8 @@ def test_drl_baseline_exports_what_sb3_trained(tmp_path: Path, algo: str) -> Non
     if algo == "ppo":
         assert spec.activation == "tanh" and spec.output == "linear"
         assert [w.shape for w in spec.weights] == [(64, 16), (64, 64), (1, 64)]
-    else:  # TD3's μ: ReLU layers, tanh output rescaled to [a_min, a_max]
+    else:  # DDPG's / TD3's μ: ReLU layers, tanh output rescaled to [a_min, a_max]
         assert spec.activation == "relu" and (spec.output, spec.output_low, spec.output_high) == ("tanh", -4.5, 3.0)
-        assert [w.shape for w in spec.weights] == [(400, 16), (300, 400), (1, 300)]
+        hidden = (32, 32) if algo == "ddpg" else (400, 300)  # --net-arch, else SB3's default
+        assert [w.shape for w in spec.weights] == [(hidden[0], 16), (hidden[1], hidden[0]), (1, hidden[1])]
+        assert (summary["net_arch"], summary["train_freq"]) == (([32, 32], 4) if algo == "ddpg" else (None, 1))

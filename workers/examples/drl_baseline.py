@@ -100,19 +100,36 @@ def evaluate(model: Any, vec_normalize: Any, env: Any, seeds: list[int]) -> dict
 
 
 def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: float | None,
-          gae_lambda: float = 0.95) -> Any:
+          gae_lambda: float = 0.95, net_arch: list[int] | None = None, train_freq: int = 1,
+          gradient_steps: int = 1) -> Any:
+    """The SB3 model; `net_arch`, `train_freq` and `gradient_steps` default to SB3's own choices."""
     from stable_baselines3 import DDPG, PPO, TD3
     from stable_baselines3.common.noise import NormalActionNoise
 
     common: dict[str, Any] = {"seed": config.seed, "device": "cpu", "verbose": 0, "gamma": gamma}
     if learning_rate is not None:
         common["learning_rate"] = learning_rate
+    if net_arch is not None:
+        common["policy_kwargs"] = {"net_arch": net_arch}
     if algo == "ppo":
         return PPO("MlpPolicy", vec, n_steps=2048, batch_size=64, gae_lambda=gae_lambda, **common)
     span = config.mdp.a_max - config.mdp.a_min
     noise = NormalActionNoise(np.zeros(1), np.array([0.1 * span]))  # 10 % of the action range
     cls = DDPG if algo == "ddpg" else TD3
-    return cls("MlpPolicy", vec, action_noise=noise, buffer_size=300_000, learning_starts=5_000, **common)
+    # train_freq/gradient_steps: SB3 updates once per env step; on 2 shared cores that is 35 ms a step
+    # for TD3's 400-300 nets, so the budget in wall-clock is a tuning choice, recorded in training.json.
+    return cls("MlpPolicy", vec, action_noise=noise, buffer_size=300_000, learning_starts=5_000,
+               train_freq=train_freq, gradient_steps=gradient_steps, **common)
+
+
+def _net_arch(text: str) -> list[int]:
+    try:
+        sizes = [int(x) for x in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected layer sizes like 64,64, got {text!r}") from None
+    if not sizes or min(sizes) < 1:
+        raise argparse.ArgumentTypeError(f"layer sizes must be ≥ 1, got {text!r}")
+    return sizes
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -125,6 +142,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--learning-rate", type=float, help="default: SB3's for the algorithm")
     p.add_argument("--gae-lambda", type=float, default=0.95,
                    help="PPO's GAE λ (SB3's 0.95; 1 with --gamma 1: Monte-Carlo advantages of the undiscounted return)")
+    p.add_argument("--net-arch", type=_net_arch, metavar="N,N",
+                   help="hidden layer sizes of actor and critic (default SB3's: 64,64 PPO, 400,300 DDPG/TD3)")
+    p.add_argument("--train-freq", type=int, default=1, help="DDPG/TD3: env steps between updates (SB3's 1)")
+    p.add_argument("--gradient-steps", type=int, default=1, help="DDPG/TD3: gradient steps per update (SB3's 1)")
     p.add_argument("--eval-every", type=int, default=25000, help="validation evaluation period (env steps)")
     p.add_argument("--eval-episodes", type=int,
                    help="validation episodes per evaluation (default eval.episodes: the seeds ARS's evaluations use)")
@@ -138,8 +159,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     label = args.label or args.algo
     args.eval_episodes = args.eval_episodes or config.eval.episodes
-    problems = [f"--{name} must be ≥ 1" for name, v in (("timesteps", args.timesteps), ("eval-every", args.eval_every),
-                                                          ("eval-episodes", args.eval_episodes)) if v < 1]
+    counts = (("timesteps", args.timesteps), ("eval-every", args.eval_every), ("eval-episodes", args.eval_episodes),
+              ("train-freq", args.train_freq), ("gradient-steps", args.gradient_steps))
+    problems = [f"--{name} must be ≥ 1" for name, v in counts if v < 1]
     if not 0 < args.gamma <= 1:
         problems.append("--gamma must be in (0, 1]")
     if not 0 <= args.gae_lambda <= 1:
@@ -169,7 +191,8 @@ def main(argv: list[str] | None = None) -> int:
     vec = VecNormalize(DummyVecEnv([lambda: monitor]), norm_obs=True, norm_reward=True, clip_obs=10.0,
                        gamma=args.gamma)
     vec.seed(config.seed)
-    model = build(args.algo, vec, config, args.gamma, args.learning_rate, args.gae_lambda)
+    model = build(args.algo, vec, config, args.gamma, args.learning_rate, args.gae_lambda, args.net_arch,
+                  args.train_freq, args.gradient_steps)
     seeds = [config.eval.seeds_from + i for i in range(args.eval_episodes)]
     if seeds[-1] > config.seeds.validation[1]:
         print(f"error: --eval-episodes {args.eval_episodes} from eval.seeds_from runs past the validation range",
@@ -215,7 +238,9 @@ def main(argv: list[str] | None = None) -> int:
     returns = monitor.get_episode_rewards()  # the Monitor's: raw, not normalised, returns
     summary = {"algo": args.algo, "label": label, "timesteps": args.timesteps, "gamma": args.gamma,
                "gae_lambda": args.gae_lambda if args.algo == "ppo" else None,
-               "learning_rate": args.learning_rate, "episodes": len(returns),
+               "learning_rate": args.learning_rate, "net_arch": args.net_arch,
+               "train_freq": args.train_freq if args.algo != "ppo" else None,
+               "gradient_steps": args.gradient_steps if args.algo != "ppo" else None, "episodes": len(returns),
                "last_10_returns_mean": float(np.mean(returns[-10:])) if returns else None,
                "final_validation": evaluate(model, vec, eval_env, seeds),
                "export_max_abs_diff": worst, "policy": str(policy_path), "config_sha256": config.sha256(),
