@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from ars_dist import config as config_mod
+from ars_dist.algo.policy import theta_shape
 from ars_dist.experiments import evaluation
 from ars_dist.pool import ray_session
 from ars_dist.store import provenance, run_files
@@ -21,7 +22,8 @@ from ars_dist.store.checkpoints import CheckpointError
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 KNOWN_CONTROLLERS = config_mod.CONTROLLERS
 # Env factories that ship with ars-dist: a run folder naming any other is someone's code (trust rule).
-BUILTIN_ENVS = ("default", "ars_workers.examples.toy_env:make", "workers.toy_env:make")
+BUILTIN_ENVS = ("default", "ars_workers.examples.toy_env:make", "workers.toy_env:make",
+                "ars_workers.examples.lqr_env:make")
 TRUST_HELP = "import the workers.env a run folder names even if it is not built in (only for folders you trust)"
 DRY_RUN_HELP = "check every input (config, paths, address) and print what would run; start and write nothing"
 EXIT_INTERRUPTED, EXIT_TERMINATED = 130, 143
@@ -127,7 +129,9 @@ def _check_trusted(config: config_mod.Config, source: Path, args: argparse.Names
     it ships with ars-dist, the user names it (`--set workers.env=…`) or passes --trust."""
     env = config.workers.env
     named = "workers.env" in config_mod.parse_overrides(getattr(args, "overrides", []))
-    if env in BUILTIN_ENVS or named or getattr(args, "trust", False):
+    # a registered gymnasium id runs gymnasium's code; "gymnasium:pkg:Env-v0" would import pkg first
+    registered = env.startswith("gymnasium:") and ":" not in env[len("gymnasium:"):]
+    if env in BUILTIN_ENVS or registered or named or getattr(args, "trust", False):
         return
     raise BadInput(f"{source} names workers.env '{env}', which is not built into ars-dist and would run its code; "
                    "pass --trust if you trust that folder (or --set workers.env=…)")
@@ -353,6 +357,8 @@ def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
+    from ars_workers.env_factory import runs_platoon
+
     _positive(args.workers, "--workers")
     _positive(args.episodes, "--episodes")
     target: Path = args.target
@@ -367,6 +373,13 @@ def cmd_eval(args: argparse.Namespace) -> int:
             config = config.replace(**config_mod.parse_overrides(args.overrides))
         _check_trusted(config, target, args)
         default_controllers = "ars,idm"
+    platoon = runs_platoon(config.workers.env)
+    if not platoon:  # IDM and GLOSA drive the platoon env's ego; elsewhere only policies run
+        default_controllers = "ars"
+        baselines = [c for c in (args.controllers or "").split(",") if c.strip() in config_mod.BASELINES]
+        if baselines:
+            raise BadInput(f"--controllers {baselines[0].strip()}: a baseline of the platoon env, but workers.env is "
+                           f"'{config.workers.env}'")
     controllers = [c.strip() for c in (args.controllers or default_controllers).split(",") if c.strip()]
     if not controllers and not args.policies:
         raise BadInput(f"--controllers '{args.controllers}' names no controller")
@@ -374,7 +387,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         raise BadInput("--controllers ars needs a run directory or policy file, not a config")
     external = _load_external(args.policies, controllers)
     if args.controllers is None:  # the policy files go before IDM, the reference, as ARS does
-        controllers = [c for c in controllers if c != "idm"] + list(external) + ["idm"]
+        controllers = [c for c in controllers if c != "idm"] + list(external) + (["idm"] if platoon else [])
     else:
         controllers += [label for label in external if label not in controllers]
     seeds = _eval_seeds(args, config)
@@ -387,9 +400,11 @@ def cmd_eval(args: argparse.Namespace) -> int:
                          "seeds": [seeds[0], seeds[-1]], "config_sha256": config.sha256()})
     pool = _start_pool(config, args.workers, args.address)
     expected = pool.observation_names_for(config)
-    if snapshot is not None and snapshot.theta.shape[0] != len(expected):
-        raise BadInput(f"{target}: θ has {snapshot.theta.shape[0]} values but this config's env observes "
-                       f"{len(expected)} (n = {config.scenario.platoon.hdvs} HDVs)")
+    shape = theta_shape(pool.action_dim_for(config), len(expected))
+    if snapshot is not None and snapshot.theta.shape != shape:
+        scenario = f" (n = {config.scenario.platoon.hdvs} HDVs)" if platoon else ""
+        raise BadInput(f"{target}: θ has shape {snapshot.theta.shape} but this config's env needs {shape}: "
+                       f"{len(expected)} observations{scenario}, {pool.action_dim_for(config)} action(s)")
     for label, spec in external.items():
         if list(spec.observation_names) != expected:
             raise BadInput(f"--policy {label}: the file's observation layout ({len(spec.observation_names)} values) "

@@ -173,6 +173,10 @@ class Ars(_Section):
     top_directions: int = Field(16, ge=1, le=10_000)
     step_size: float = Field(0.02, gt=0, le=100)
     noise: float = Field(0.2, gt=0, le=100)
+    # Subtracted from every step's reward in the training rollouts only (Mania et al.'s "shift": the
+    # locomotion tasks' survival bonus, which else rewards standing still); evaluations report the
+    # env's own return.
+    reward_shift: float = Field(0.0, ge=-1e6, le=1e6)
 
     @model_validator(mode="after")
     def _check(self) -> Ars:
@@ -186,6 +190,8 @@ class Workers(_Section):
     backend: Literal["libsumo", "traci"] = "libsumo"
     gui: bool = False  # with backend traci: watch the episodes in sumo-gui
     env: str = "default"
+    # Keyword arguments of the env: for `gymnasium:<id>`, of gymnasium.make (e.g. max_episode_steps).
+    env_kwargs: dict[str, Any] = Field(default_factory=dict)
     task_timeout: float = Field(300.0, gt=0, le=86_400)
     max_task_attempts: int = Field(3, ge=1, le=100)
     # P > 0: every episode starts from one of P pre-load states (slot = seed mod P), kept in each

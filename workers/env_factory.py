@@ -1,5 +1,5 @@
-"""The env contract of the worker side, and `workers.env` ("default" or "module:callable") resolved to a
-factory config → env."""
+"""The env contract of the worker side, and `workers.env` ("default", "module:callable" or
+"gymnasium:<env id>") resolved to a factory config → env."""
 
 from __future__ import annotations
 
@@ -13,14 +13,16 @@ import numpy as np
 @runtime_checkable
 class Env(Protocol):
     """What a rollout needs of an env: the platoon env, the toy env and a user's factory all provide it.
-    `step` returns (next observation, reward, done, info); info of the last step is the episode's."""
+    `step` returns (next observation, reward, done, info); info of the last step is the episode's.
+    An env with several actions says so with an `action_dim` attribute (m; absent means 1) and takes a
+    length-m array in `step`; see `action_dim`."""
 
     @property
     def observation_names(self) -> Sequence[str]: ...
 
     def reset(self, seed: int) -> np.ndarray: ...
 
-    def step(self, action: float) -> tuple[np.ndarray, float, bool, dict[str, Any]]: ...
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, dict[str, Any]]: ...
 
     def close(self) -> None: ...
 
@@ -34,11 +36,28 @@ RENAMED = {"workers.toy_env:make": "ars_workers.examples.toy_env:make",
            "workers.platoon_env:PlatoonEnv": DEFAULT_ENV}
 
 
+GYMNASIUM_PREFIX = "gymnasium:"
+
+
 class EnvFactoryError(ValueError):
     """The env factory named in the config cannot be imported."""
 
 
+def action_dim(env: Any) -> int:
+    """m, the number of actions the env takes per step (1 unless it says otherwise)."""
+    return int(getattr(env, "action_dim", 1))
+
+
+def runs_platoon(spec: str) -> bool:
+    """Whether `workers.env` names the platoon env (the one the IDM and GLOSA baselines drive)."""
+    return (DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)) == DEFAULT_ENV
+
+
 def resolve(spec: str) -> EnvFactory:
+    if spec.startswith(GYMNASIUM_PREFIX):
+        from ars_workers.from_gymnasium import factory as gymnasium_factory
+
+        return gymnasium_factory(spec[len(GYMNASIUM_PREFIX):])
     spec = DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)
     module_name, _, attr = spec.partition(":")
     try:

@@ -20,7 +20,7 @@ from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import BASELINES, CONTROLLERS, Config, from_dict
 from ars_dist.protocol import ConfigHandle, Done, EpisodeInfo, EpisodeTask, PairResult, PairTask, Params
-from ars_workers.env_factory import Env, resolve
+from ars_workers.env_factory import Env, action_dim, resolve
 from ars_workers.platoon.env import PlatoonEnv
 from ars_workers.rollouts import run_rollout
 
@@ -60,7 +60,8 @@ class RolloutWorker:
     def describe(self, handle: ConfigHandle | None = None) -> dict[str, Any]:
         """Observation layout (of the handle's config, if given) and where this worker runs."""
         _config, env = self._context(handle)
-        return {"observation_names": list(env.observation_names), "pid": os.getpid(), "node_id": self.node_id}
+        return {"observation_names": list(env.observation_names), "action_dim": action_dim(env),
+                "pid": os.getpid(), "node_id": self.node_id}
 
     def close(self) -> None:
         """Close every env (and its simulation and scratch folder) before the actor is killed."""
@@ -81,8 +82,11 @@ class RolloutWorker:
         plus = run_rollout(env, task.env_seed, LinearPolicy(theta + nu * delta, mean, std))
         minus = run_rollout(env, task.env_seed, LinearPolicy(theta - nu * delta, mean, std))
         stats = RunningStats.from_batch(np.concatenate([plus.observations, minus.observations]))
+        shift = config.ars.reward_shift  # Σ (r_t − shift) = R − shift·T; evaluations keep the env's R
+        r_plus = plus.total_return - shift * plus.steps if shift else plus.total_return
+        r_minus = minus.total_return - shift * minus.steps if shift else minus.total_return
         return self._done(PairResult(
-            k=task.k, r_plus=plus.total_return, r_minus=minus.total_return, steps=plus.steps + minus.steps,
+            k=task.k, r_plus=r_plus, r_minus=r_minus, steps=plus.steps + minus.steps,
             sim_steps=plus.info.get("sumo_steps", plus.steps) + minus.info.get("sumo_steps", minus.steps),
             stats=stats.to_arrays(), info_plus=plus.info, info_minus=minus.info), start)
 

@@ -52,12 +52,15 @@ class Update:
 def ars_step(
     theta: np.ndarray, deltas: np.ndarray, r_plus: np.ndarray, r_minus: np.ndarray, b: int, step_size: float
 ) -> Update:
-    """θ ← θ + α / (b·σ_R) · Σ_{top b} (r+ − r−) δ, σ_R the std of the 2b kept returns."""
+    """θ ← θ + α / (b·σ_R) · Σ_{top b} (r+ − r−) δ, σ_R the std of the 2b kept returns.
+    θ may be a vector or an m × p matrix; `deltas` is K of θ's shape (the sum runs on the flattened
+    values, so a vector θ takes exactly the arithmetic it always did)."""
     r_plus = np.asarray(r_plus, dtype=np.float64)
     r_minus = np.asarray(r_minus, dtype=np.float64)
     kept = top_directions(r_plus, r_minus, b)
     sigma_r = float(np.concatenate([r_plus[kept], r_minus[kept]]).std())
     # Equal returns give σ_R = 0 and r+ − r− = 0: any positive scale leaves θ unchanged, without NaN.
     scale = sigma_r if np.isfinite(sigma_r) and sigma_r > 1e-12 else 1.0
-    step = (step_size / (b * scale)) * ((r_plus[kept] - r_minus[kept]) @ deltas[kept])
+    flat = deltas.reshape(len(deltas), -1)
+    step = ((step_size / (b * scale)) * ((r_plus[kept] - r_minus[kept]) @ flat[kept])).reshape(theta.shape)
     return Update(theta + step, kept, sigma_r, float(np.linalg.norm(step)))

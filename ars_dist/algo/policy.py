@@ -17,18 +17,29 @@ def normalise(x: np.ndarray, mean: np.ndarray, std: np.ndarray) -> np.ndarray:
 
 
 class LinearPolicy:
-    """θ ∈ R^{1×p} applied to the normalised state; returns a scalar action."""
+    """θ applied to the normalised state. θ ∈ R^p (the paper's one action, m = 1) returns a float;
+    θ ∈ R^{m×p} returns m actions (Mania et al.'s M ∈ R^{m×p})."""
 
     def __init__(self, theta: np.ndarray, mean: np.ndarray, std: np.ndarray):
-        self.theta = np.asarray(theta, dtype=np.float64).reshape(-1)
+        theta = np.asarray(theta, dtype=np.float64)
+        self.theta = theta if theta.ndim == 2 else theta.reshape(-1)
         self.mean = np.asarray(mean, dtype=np.float64)
         self.std = np.asarray(std, dtype=np.float64)
-        # Folding the normalisation into θ' = θ / std keeps the per-step cost to one dot product.
+        # Folding the normalisation into θ' = θ / std keeps the per-step cost to one product.
         self._scaled = np.where(self.std > MIN_STD, self.theta / np.where(self.std > MIN_STD, self.std, 1.0), 0.0)
 
-    def __call__(self, x: np.ndarray) -> float:
-        a = float(self._scaled @ (np.asarray(x) - self.mean))
-        return a if math.isfinite(a) else -math.inf
+    def __call__(self, x: np.ndarray) -> Any:
+        if self._scaled.ndim == 1:
+            a = float(self._scaled @ (np.asarray(x) - self.mean))
+            return a if math.isfinite(a) else -math.inf
+        actions = self._scaled @ (np.asarray(x, dtype=np.float64) - self.mean)
+        return np.where(np.isfinite(actions), actions, -np.inf)
+
+
+def theta_shape(actions: int, dim: int) -> tuple[int, ...]:
+    """θ's shape for an env with `actions` outputs and `dim` observations: a p-vector for one action
+    (the platoon env; its files and hashes stay what they were), else m × p."""
+    return (dim,) if actions == 1 else (actions, dim)
 
 
 def stored_params_problem(theta: np.ndarray, stats_arrays: dict[str, np.ndarray], dim: int) -> str | None:
@@ -39,9 +50,15 @@ def stored_params_problem(theta: np.ndarray, stats_arrays: dict[str, np.ndarray]
     arrays: dict[str, Any] = {"theta": theta, "obs_mean": stats_arrays.get("obs_mean"),
                               "obs_m2": stats_arrays.get("obs_m2")}
     for name, array in arrays.items():
-        if not isinstance(array, np.ndarray) or array.dtype.kind != "f" or array.shape != (dim,):
+        # θ: one row of weights per action (a plain p-vector for one action); the statistics: one per value
+        fits = isinstance(array, np.ndarray) and array.dtype.kind == "f" and (
+            array.shape == (dim,) or (name == "theta" and array.ndim == 2 and array.shape[1] == dim
+                                      and array.shape[0] >= 2))
+        if not fits:
             shape = getattr(array, "shape", None)
-            return f"{name} must be {dim} floats (one per observation), got shape {shape}"
+            what = f"{dim} floats or m × {dim} (one column per observation)" if name == "theta" else \
+                f"{dim} floats (one per observation)"
+            return f"{name} must be {what}, got shape {shape}"
         if not np.all(np.isfinite(array)):
             return f"{name} holds non-finite values"
     count = stats_arrays.get("obs_count")

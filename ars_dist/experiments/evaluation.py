@@ -168,6 +168,11 @@ def _cut(episodes: list[dict[str, Any]]) -> str:
 def markdown_table(results: dict[str, dict[str, Any]]) -> str:
     """Table II style: per controller delay and energy per vehicle (mean ± 95 % CI), stops, and the
     energy saving vs IDM (the paper's "Imp.")."""
+    if all(res.get("energy_per_vehicle_wh") is None and res.get("delay_per_vehicle_s") is None
+           for res in results.values()):  # an env without vehicles (a gymnasium task, the toy env): returns only
+        return "\n".join(["| controller | return | episodes |", "|---|---:|---:|",
+                          *(f"| {name} | {_pm(res, 'return', 1)} | {len(res['episodes'])} |"
+                            for name, res in results.items())])
     lines = [
         "| controller | delay per vehicle (s) | energy per vehicle (Wh) | energy saved vs IDM | stops per vehicle "
         "| platoon energy (Wh) | return | episodes | cut (not across) |",

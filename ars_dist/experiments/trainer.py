@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ars_dist.algo import ars
+from ars_dist.algo.policy import theta_shape
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
@@ -42,8 +43,10 @@ class TrainState:
     best_eval: dict[str, Any] | None = None
 
     @classmethod
-    def initial(cls, dim: int) -> TrainState:
-        return cls(np.zeros(dim), RunningStats.empty(dim), 0, np.zeros(dim), RunningStats.empty(dim))
+    def initial(cls, dim: int, actions: int = 1) -> TrainState:
+        """θ = 0 (of shape `theta_shape(actions, dim)`), σ_0 = 0, Σ_0 = I."""
+        shape = theta_shape(actions, dim)
+        return cls(np.zeros(shape), RunningStats.empty(dim), 0, np.zeros(shape), RunningStats.empty(dim))
 
     @classmethod
     def from_checkpoint(cls, ckpt: checkpoints.Checkpoint) -> TrainState:
@@ -73,8 +76,9 @@ def run_iteration(
 
     j = state.iteration
     cfg = config.ars
-    dim = state.theta.shape[0]
-    deltas = ars.directions(config.seed, j, cfg.directions, dim)
+    # δ_k has θ's shape: drawn as θ.size values, so a vector θ draws exactly the values it always did
+    deltas = ars.directions(config.seed, j, cfg.directions, state.theta.size).reshape(
+        cfg.directions, *state.theta.shape)
     mean, std = state.stats.mean_std()
     params_ref = ray.put((state.theta, mean, std))
     record = rollout_log.wants_steps(config, j + 1, "train")
@@ -215,12 +219,14 @@ def train(
     """Iterate from `state` (fresh when None) up to `ars.iterations`; `note` goes into the first metrics
     row of this session (e.g. the config changes a forced resume made)."""
     names = pool.observation_names_for(config)
+    shape = theta_shape(pool.action_dim_for(config), len(names))
     if state is None:
-        state = TrainState.initial(len(names))
+        state = TrainState.initial(len(names), pool.action_dim_for(config))
         run.save_policy(PolicySnapshot(state.theta, state.stats, 0, config, names))
-    elif state.theta.shape[0] != len(names):
+    elif state.theta.shape != shape:
         raise checkpoints.CheckpointError(
-            f"checkpoint θ has {state.theta.shape[0]} entries but the env observes {len(names)}")
+            f"checkpoint θ has shape {state.theta.shape} but the env needs {shape} "
+            f"({len(names)} observations, {shape[0] if len(shape) == 2 else 1} action(s))")
     log = None
     if config.logging.mcap != "none" and state.iteration < config.ars.iterations:
         log = rollout_log.RolloutLog(run.path / "rollouts", config, first_iteration=state.iteration)

@@ -223,6 +223,14 @@ class WorkerPool:
             return self.observation_names
         return ray.get(self.actors[0].describe.remote(self.register(config)))["observation_names"]
 
+    def action_dim_for(self, config: Config) -> int:
+        """How many actions `config`'s env takes (1 for the platoon env)."""
+        import ray
+
+        if config.sha256() == self.config.sha256():
+            return int(self.descriptions[0].get("action_dim", 1))
+        return int(ray.get(self.actors[0].describe.remote(self.register(config))).get("action_dim", 1))
+
     def pids(self) -> list[int]:
         import ray
 
