@@ -523,15 +523,19 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from ars_dist.experiments import bench
 
     _positive(args.episodes, "--episodes")
+    from ars_workers.env_factory import runs_platoon
+
     config = config_mod.load(args.config, args.overrides)
-    if config.workers.env != "default":
-        raise BadInput("bench measures the platoon env: workers.env must be 'default'")
+    platoon = runs_platoon(config.workers.env)
+    if args.growth and not platoon:
+        raise BadInput("--growth measures the platoon env (n, demand); workers.env is " + repr(config.workers.env))
     if args.json_out is not None:
         _writable_file(args.json_out, "--json")
+    _check_env_factory(config)
     ray_session.start(None, 2)
     print("benchmarking (a few minutes)…", file=sys.stderr, flush=True)
     started = time.perf_counter()
-    result = bench.run(config, episodes=args.episodes, growth=args.growth)
+    result = bench.run(config, episodes=args.episodes, growth=args.growth) if platoon else bench.run_env(config)
     result["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                               {"config": config.sha256()})
     text = run_files.json_text(result, indent=1)

@@ -83,6 +83,29 @@ def test_pendulum_is_bit_identical_on_1_and_2_workers(ray_local, tmp_path: Path)
     assert theta_sha256(one.theta) == theta_sha256(two.theta) == inspect(tmp_path / "w2")["theta_sha256"]
     assert one.stats.count == two.stats.count == 3 * 2 * 4 * 60  # 3 iterations × 2K rollouts × 60 states
     assert np.any(one.theta != 0)
+    curve = RunDir(tmp_path / "w2").learning_curve()  # the final iteration always evaluates
+    assert [(c["iteration"], c["episodes"], c["env_steps"]) for c in curve] == [(3, 24, 1440)]
+    from ars_dist.experiments.results_tables import episodes_to_threshold
+
+    assert episodes_to_threshold(curve, curve[0]["eval_return"]) == 24
+    assert episodes_to_threshold(curve, curve[0]["eval_return"] + 1e-9) is None
+
+
+def test_bench_on_a_gymnasium_env(ray_local) -> None:
+    pytest.importorskip("gymnasium")
+    from ars_dist.experiments import bench
+
+    config = Config().replace(**(PENDULUM | {"workers.env_kwargs": {}}))  # Pendulum's own 200-step episodes
+    out = bench.run_env(config, directions=(4, 230))
+    assert out["theta_shape"] == [3]
+    for workers in ("workers_1", "workers_2"):
+        row = out[workers]
+        assert row["rollouts_per_s"] * row["rollout_wall_s"] == pytest.approx(2 * 4)
+        assert row["env_steps_per_s"] * row["rollout_wall_s"] == pytest.approx(2 * 4 * 200)
+    assert set(out["driver_cost_by_directions"]) == {"this_env", "humanoid_17x376"}
+    humanoid = out["driver_cost_by_directions"]["humanoid_17x376"]["230"]
+    assert humanoid["total_s"] == pytest.approx(humanoid["directions_s"] + humanoid["update_s"] + humanoid["merge_s"])
+    assert 0 < out["driver_overhead"] < 1
 
 
 def test_reward_shift_subtracts_per_step_in_training_only(ray_local) -> None:

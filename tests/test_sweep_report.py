@@ -50,6 +50,8 @@ def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
     assert [c.cell_id for c in sw.cells] == ["seed=0", "seed=1"]
     results = sweep.run(sw, pool, out)
     assert [r["values"] for r in results] == [{"seed": 0}, {"seed": 1}]
+    # each cell keeps its learning curve: the final iteration's evaluation, after 2 × 2 rollouts
+    assert [(p["iteration"], p["episodes"]) for p in results[0]["learning_curve"]] == [(1, 4)]
     doc = json.loads((out / "results.json").read_text())
     (row,) = doc["rows"]
     assert row["training_seeds"] == 2 and row["ars_energy_wh"] > 0 and row["idm_energy_wh"] > 0

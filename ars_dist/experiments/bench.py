@@ -7,6 +7,9 @@ parallel_efficiency   Σ worker busy time / (workers × rollout wall time), 2 wo
 scaling_1_over_2      iteration rollout wall time with 1 worker / with 2
 driver_overhead       share of training-iteration wall time outside the rollouts
 logging_cost          iteration wall time with MCAP `all` every iteration / with `none`, minus 1
+
+For any other env (`run_env`, e.g. a MuJoCo task): rollouts/s and env steps/s on 1 and 2 workers, and
+the driver's own work per iteration (directions, update, statistics merge) as K grows to 230.
 """
 
 from __future__ import annotations
@@ -21,6 +24,8 @@ from typing import Any
 import numpy as np
 
 from ars_dist.algo import ars
+from ars_dist.algo.policy import theta_shape
+from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
 from ars_dist.experiments.trainer import TrainState, pair_tasks, run_iteration, train
 from ars_dist.pool.worker_pool import WorkerPool
@@ -147,4 +152,79 @@ def _directions_growth(config: Config, dim: int) -> dict[str, float]:
             out[str(k)] = time.perf_counter() - start
     finally:
         pool.shutdown()
+    return out
+
+
+def driver_cost(theta_size: int, obs_dim: int, directions: int, repeats: int = 5) -> dict[str, float]:
+    """Seconds per iteration of the driver's own work at K directions, θ of `theta_size` values and
+    `obs_dim` observations, measured in this process without rollouts (returns and statistics partials
+    are synthetic but of the real shapes): direction generation, the V2-t update, the Welford merge."""
+    rng = np.random.default_rng(0)
+    r_plus, r_minus = rng.standard_normal(directions), rng.standard_normal(directions)
+    partials = [RunningStats.from_batch(rng.standard_normal((4, obs_dim))).to_arrays() for _ in range(directions)]
+    theta = np.zeros(theta_size)
+    top = max(1, directions // 2)
+    timings: dict[str, list[float]] = {"directions_s": [], "update_s": [], "merge_s": []}
+    for j in range(repeats):
+        t0 = time.perf_counter()
+        deltas = ars.directions(0, j, directions, theta_size)
+        t1 = time.perf_counter()
+        ars.ars_step(theta, deltas, r_plus, r_minus, top, 0.02)
+        t2 = time.perf_counter()
+        stats = RunningStats.empty(obs_dim)
+        for p in partials:
+            stats = stats.merge(RunningStats.from_arrays(p))
+        t3 = time.perf_counter()
+        for key, dt in zip(timings, (t1 - t0, t2 - t1, t3 - t2), strict=True):
+            timings[key].append(dt)
+    out = {key: float(np.median(v)) for key, v in timings.items()}
+    out["total_s"] = sum(out.values())
+    return out
+
+
+def run_env(config: Config, directions: tuple[int, ...] = (8, 32, 64, 128, 230)) -> dict[str, Any]:
+    """The bench for any env (`workers.env`, e.g. a gymnasium MuJoCo task): one iteration's 2K rollouts
+    (θ = 0) on 1 and 2 workers — rollouts/s, env steps/s, scaling, parallel efficiency — and the driver's
+    own work per iteration as K grows, for this env's θ and for Humanoid's (17 × 376, Mania et al.'s
+    largest K = 230), next to the rollout time that K costs at the measured rate."""
+    out: dict[str, Any] = {"machine": _machine(), "config": config.name, "env": config.workers.env,
+                           "directions": config.ars.directions}
+    runs = {}
+    for workers in (1, 2):
+        pool = WorkerPool(config, workers)
+        try:
+            shape = theta_shape(pool.action_dim_for(config), len(pool.observation_names))
+            tasks = pair_tasks(config, None, 0, ars.directions(config.seed, 0, config.ars.directions,
+                                                               int(np.prod(shape))).reshape(-1, *shape))
+            params = (np.zeros(shape), np.zeros(shape[-1]), np.ones(shape[-1]))
+            pool.map("run_pair", params, tasks[:workers])  # warm: every actor has built its env once
+            results, stats = pool.map("run_pair", params, tasks)
+            runs[workers] = (stats, sum(r.steps for r in results))
+        finally:
+            pool.shutdown()
+    rollouts = 2 * config.ars.directions
+    for workers, (stats, steps) in runs.items():
+        out[f"workers_{workers}"] = {"rollout_wall_s": stats.wall_s, "rollouts_per_s": rollouts / stats.wall_s,
+                                     "env_steps_per_s": steps / stats.wall_s}
+    out["scaling_1_over_2"] = runs[1][0].wall_s / runs[2][0].wall_s
+    out["parallel_efficiency"] = runs[2][0].busy_s / (2 * runs[2][0].wall_s)
+    pair_s = runs[2][0].wall_s / config.ars.directions  # wall per direction on 2 workers
+    out["theta_shape"] = list(shape)
+    growth = {}
+    for label, size, dim in (("this_env", int(np.prod(shape)), shape[-1]), ("humanoid_17x376", 17 * 376, 376)):
+        growth[label] = {}
+        for k in directions:
+            cost = driver_cost(size, dim, k)
+            cost["share_of_iteration_at_this_env_rate"] = cost["total_s"] / (cost["total_s"] + k * pair_s)
+            growth[label][str(k)] = cost
+    out["driver_cost_by_directions"] = growth
+    quiet = {"ars.iterations": 2, "eval.every": 0, "eval.episodes": 1, "checkpoint.every": 1000, "logging.mcap": "none"}
+    pool = WorkerPool(config, 2)
+    try:
+        with tempfile.TemporaryDirectory(prefix="ars-dist-bench-") as tmp:
+            rows = _train_rows(config.replace(**quiet), pool, Path(tmp), "train")
+    finally:
+        pool.shutdown()
+    # the last iteration evaluates (final), so the first is the plain one
+    out["driver_overhead"] = float(np.mean([1 - r["rollout_wall_s"] / r["wall_s"] for r in rows]))
     return out

@@ -215,9 +215,43 @@ def drl_tuning_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+# Mania et al. (2018), Table 1: the reward threshold and ARS V2-t's average episodes to reach it (3 seeds),
+# on the MuJoCo 1.31 "-v1" tasks.
+MANIA_TABLE1 = {"Swimmer": (325, 427), "Hopper": (3120, 1973), "HalfCheetah": (3430, 1707), "Walker2d": (4390, 24000),
+                "Ant": (3580, 20800), "Humanoid": (6000, 142600)}
+
+
+def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int | None:
+    """Training episodes (rollouts) when the validation return first reached `threshold`, or None."""
+    return next((p["episodes"] for p in curve if p["eval_return"] >= threshold), None)
+
+
+def mania_table(folder: Path) -> str:
+    """Mania et al.'s Table 1 rows from one sweep folder per task under `folder` (seeds on the grid):
+    episodes to the threshold per training seed, the final policy's return on the test seeds, wall time."""
+    import yaml
+
+    lines = ["| task | threshold | paper: episodes (V2-t) | episodes to threshold, per seed | seeds reaching it "
+             "| episodes trained | final return (test seeds, mean over seeds ± 95 % CI) | train wall per seed (s) |",
+             "|---|---:|---:|---|---:|---:|---:|---:|"]
+    for sweep_dir in sorted(d for d in folder.iterdir() if (d / "results.json").is_file()):
+        cells = _load(sweep_dir / "results.json")["cells"]
+        config = yaml.safe_load((sweep_dir / "cells" / cells[0]["cell"] / "config.yaml").read_text())
+        env_id = config["workers"]["env"].removeprefix("gymnasium:")
+        threshold, paper = MANIA_TABLE1[env_id.split("-")[0]]
+        reached = [episodes_to_threshold(c["learning_curve"], threshold) for c in cells]
+        finals = evaluation.spread([c["controllers"]["ars"]["return"] for c in cells])
+        walls = [c["learning_curve"][-1]["elapsed_s"] for c in cells if c["learning_curve"]]
+        trained = max(c["learning_curve"][-1]["episodes"] for c in cells if c["learning_curve"])
+        per_seed = ", ".join("–" if r is None else str(r) for r in reached)
+        lines.append(f"| {env_id} | {threshold} | {paper} | {per_seed} | {sum(r is not None for r in reached)}/"
+                     f"{len(cells)} | {trained} | {_pm(finals, 0)} | {sum(walls) / len(walls):.0f} |")
+    return "\n".join(lines)
+
+
 KINDS = {"bench": bench_table, "drl_tuning": drl_tuning_table, "bench_growth": bench_growth_table,
          "eval": eval_table, "per_seed": per_seed_table,
-         "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table}
+         "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:

@@ -163,7 +163,8 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
 
     check({})
     started = time.perf_counter()
-    state = train(cell.config, pool, RunDir.create(run_path, cell.config), check)
+    run = RunDir.create(run_path, cell.config)
+    state = train(cell.config, pool, run, check)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     mean, std = state.stats.mean_std()
     results = {}
@@ -181,7 +182,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
         results.update(cached)
     evaluation.improvement(results)
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "split": split, "seeds": seeds, "controllers": results,
+              "split": split, "seeds": seeds, "controllers": results, "learning_curve": run.learning_curve(),
               # per cell: a sweep resumed at a later commit keeps what made each cell
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}

@@ -205,6 +205,21 @@ class RunDir:
         atomic_write_bytes(path, "".join(k + "\n" for k in kept).encode())
         return dropped
 
+    def learning_curve(self) -> list[dict[str, Any]]:
+        """The evaluations during training: per evaluated iteration the training rollouts and decision
+        steps so far, the wall-clock so far and the validation return (what Fig. 4/5 and Mania et al.'s
+        "episodes to reach a threshold" read)."""
+        curve, rollouts, steps = [], 0, 0
+        path = self.path / METRICS_FILE
+        for line in path.read_text().splitlines() if path.exists() else []:
+            row = json.loads(line)
+            rollouts += int(row.get("rollouts") or 0)
+            steps += int(row.get("decision_steps") or 0)
+            if row.get("eval_return") is not None:
+                curve.append({"iteration": row["iteration"], "episodes": rollouts, "env_steps": steps,
+                              "elapsed_s": row.get("elapsed_s"), "eval_return": row["eval_return"]})
+        return curve
+
     def append_metrics(self, row: dict[str, Any]) -> None:
         with open(self.path / METRICS_FILE, "a") as fh:
             fh.write(json_text(row) + "\n")
