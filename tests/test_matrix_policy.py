@@ -161,3 +161,29 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
         resolve("gymnasium:CartPole-v1")(Config())
     with pytest.raises(EnvFactoryError, match="workers.env_kwargs: gymnasium:Pendulum-v1 does not take them"):
         resolve("gymnasium:Pendulum-v1")(Config().replace(**{"workers.env_kwargs": {"no_such_arg": 1}}))
+
+
+def test_a_gymnasium_sweep_tabulates_returns(ray_local, tmp_path: Path) -> None:
+    pytest.importorskip("gymnasium")
+    from ars_dist.experiments import sweep
+
+    spec = tmp_path / "pend.yaml"
+    spec.write_text(f"""
+name: pend
+base: {Path(__file__).resolve().parents[1] / "configs" / "mujoco" / "halfcheetah.yaml"}
+set: {{workers.env: "gymnasium:Pendulum-v1", ars.iterations: 2, ars.directions: 2, ars.top_directions: 1,
+       eval.every: 1, eval.episodes: 2}}
+grid:
+  seed: [0, 1]
+controllers: [ars]
+parallel: 2
+""")
+    sw = sweep.load_sweep(spec)
+    pool = WorkerPool(sw.base, 2)
+    try:
+        results = sweep.run(sw, pool, tmp_path / "out")
+    finally:
+        pool.shutdown()
+    mean = np.mean([r["controllers"]["ars"]["return"] for r in results])
+    assert [len(r["learning_curve"]) for r in results] == [2, 2]
+    assert f"| 2 | {mean:.1f} |" in (tmp_path / "out" / "results.md").read_text()

@@ -344,6 +344,16 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
     # the grid point's keys come first in a row, then "training_seeds" (table_rows); a key may itself start
     # with a controller's name (ars.step_size) or be a whole section (ars), so no name filter is used
     axes = list(itertools.takewhile(lambda k: k != "training_seeds", rows[0])) if rows else []
+    if rows and all(row.get(f"{c}_energy_wh") is None and row.get(f"{c}_delay_s") is None
+                    for row in rows for c in sweep.controllers):  # an env without vehicles: returns only
+        head = axes + ["seeds"] + [f"{c} return" for c in sweep.controllers]
+        lines = [f"# Sweep {sweep.name}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for row in rows:
+            values = [row[a] if not isinstance(row[a], dict) else "/".join(map(str, row[a].values())) for a in axes]
+            returns = [f"{row[f'{c}_return']:.1f}" if row.get(f"{c}_return") is not None else "–"
+                       for c in sweep.controllers]
+            lines.append("| " + " | ".join([*map(str, values), str(row["training_seeds"]), *returns]) + " |")
+        return "\n".join([*lines, "", f"Mean over training seeds, evaluated on the {sweep.split} seeds."]) + "\n"
     head = axes + ["seeds"]
     for c in sweep.controllers:
         head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]
