@@ -197,8 +197,9 @@ def bench_growth_table(path: Path) -> str:
 def drl_tuning_table(folder: Path) -> str:
     """The deep-RL baselines' tuning runs (one `drl_baseline` folder each under `folder`): their settings,
     budget, wall time and validation score — the best along the curve and the final one."""
-    lines = ["| run | algo | reward | γ | GAE λ | env steps | train wall (s) | best validation return (across) "
-             "| final validation return (across) |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
+    lines = ["| run | algo | reward | γ | GAE λ | net (updates) | env steps | train wall (s) "
+             "| best validation return (across) | final validation return (across) |",
+             "|---|---|---|---:|---:|---|---:|---:|---:|---:|"]
     for run in sorted(p for p in folder.iterdir() if (p / "training.json").is_file()):
         doc = _load(run / "training.json")
         curve = [json.loads(line) for line in (run / "curve.jsonl").read_text().splitlines() if line.strip()]
@@ -209,8 +210,12 @@ def drl_tuning_table(folder: Path) -> str:
         def score(v: dict[str, Any] | None) -> str:
             return "–" if v is None else f"{v['return']:.1f} ({v['crossed']}/{v['episodes']})"
 
+        default_net = "64-64" if doc["algo"] == "ppo" else "400-300"  # SB3's MlpPolicy defaults
+        net = "-".join(map(str, doc["net_arch"])) if doc.get("net_arch") else default_net
+        if doc["algo"] != "ppo":  # env steps between updates / gradient steps per update
+            net += f" ({doc.get('train_freq') or 1}/{doc.get('gradient_steps') or 1})"
         lines.append(f"| {run.name} | {doc['algo']} | {doc['config']['mdp']['reward']} | {doc['gamma']:g} | "
-                     f"{'–' if lam is None else f'{lam:g}'} | {doc['timesteps']} | "
+                     f"{'–' if lam is None else f'{lam:g}'} | {net} | {doc['timesteps']} | "
                      f"{curve[-1]['train_wall_s'] if curve else float('nan'):.0f} | {score(best)} | {score(final)} |")
     return "\n".join(lines)
 
