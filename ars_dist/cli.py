@@ -357,8 +357,6 @@ def _load_external(policies: list[str], controllers: list[str]) -> dict[str, Any
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
-    from ars_workers.env_factory import runs_platoon
-
     _positive(args.workers, "--workers")
     _positive(args.episodes, "--episodes")
     target: Path = args.target
@@ -373,7 +371,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
             config = config.replace(**config_mod.parse_overrides(args.overrides))
         _check_trusted(config, target, args)
         default_controllers = "ars,idm"
-    platoon = runs_platoon(config.workers.env)
+    platoon = config.workers.runs_platoon
     if not platoon:  # IDM and GLOSA drive the platoon env's ego; elsewhere only policies run
         default_controllers = "ars"
         baselines = [c for c in (args.controllers or "").split(",") if c.strip() in config_mod.BASELINES]
@@ -523,10 +521,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
     from ars_dist.experiments import bench
 
     _positive(args.episodes, "--episodes")
-    from ars_workers.env_factory import runs_platoon
-
     config = config_mod.load(args.config, args.overrides)
-    platoon = runs_platoon(config.workers.env)
+    platoon = config.workers.runs_platoon
     if args.growth and not platoon:
         raise BadInput("--growth measures the platoon env (n, demand); workers.env is " + repr(config.workers.env))
     if args.json_out is not None:

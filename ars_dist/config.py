@@ -185,6 +185,10 @@ class Ars(_Section):
         return self
 
 
+# The platoon env's names in `workers.env` (the last one from before the package layout).
+PLATOON_ENVS = ("default", "ars_workers.platoon.env:PlatoonEnv", "workers.platoon_env:PlatoonEnv")
+
+
 class Workers(_Section):
     count: int = Field(2, ge=1, le=10_000)
     backend: Literal["libsumo", "traci"] = "libsumo"
@@ -197,6 +201,12 @@ class Workers(_Section):
     # P > 0: every episode starts from one of P pre-load states (slot = seed mod P), kept in each
     # worker, instead of simulating its own pre-load. Faster; less diverse. Off by default.
     prewarmed_states: int = Field(0, ge=0, le=64)
+
+    @property
+    def runs_platoon(self) -> bool:
+        """Whether `env` names the platoon env (the one the IDM and GLOSA baselines drive, whose
+        episodes have vehicles, energy and delay)."""
+        return self.env in PLATOON_ENVS
 
     @model_validator(mode="after")
     def _check(self) -> Workers:

@@ -178,12 +178,45 @@ grid:
 controllers: [ars]
 parallel: 2
 """)
+    from ars_dist.experiments import report
+
     sw = sweep.load_sweep(spec)
     pool = WorkerPool(sw.base, 2)
     try:
         results = sweep.run(sw, pool, tmp_path / "out")
+        page = report.report_sweep(tmp_path / "out", pool) / "README.md"
     finally:
         pool.shutdown()
     mean = np.mean([r["controllers"]["ars"]["return"] for r in results])
     assert [len(r["learning_curve"]) for r in results] == [2, 2]
     assert f"| 2 | {mean:.1f} |" in (tmp_path / "out" / "results.md").read_text()
+    text = page.read_text()  # no vehicles: the table and the training curves, no platoon figures
+    assert f"| 2 | {mean:.1f} |" in text and "](training.png)" in text and "timespace" not in text
+    assert (page.parent / "training.png").stat().st_size > 1000
+
+
+def test_a_matrix_run_resumes_bit_for_bit(ray_local, tmp_path: Path) -> None:
+    from ars_dist.experiments.trainer import TrainState
+    from ars_dist.store import checkpoints
+
+    config = Config().replace(**(LQR | {"ars.iterations": 4, "checkpoint.every": 2}))
+    pool = WorkerPool(config, 2)
+    try:
+        whole = train(config, pool, RunDir.create(tmp_path / "whole", config))
+        half = config.replace(**{"ars.iterations": 2})
+        train(half, pool, RunDir.create(tmp_path / "half", half))
+        ckpt = checkpoints.latest(tmp_path / "half")
+        assert ckpt.theta.shape == (2, 3) and ckpt.iteration == 2
+        resumed = train(config, pool, RunDir.create(tmp_path / "resumed", config),
+                        state=TrainState.from_checkpoint(ckpt))
+    finally:
+        pool.shutdown()
+    assert theta_sha256(resumed.theta) == theta_sha256(whole.theta)
+
+
+def test_the_platoon_env_names_agree_with_the_factory() -> None:
+    from ars_dist.config import PLATOON_ENVS
+    from ars_workers.env_factory import DEFAULT_ENV, RENAMED
+
+    assert set(PLATOON_ENVS) == {"default", DEFAULT_ENV, *(k for k, v in RENAMED.items() if v == DEFAULT_ENV)}
+    assert Config().workers.runs_platoon and not Config().replace(**LQR).workers.runs_platoon

@@ -48,11 +48,6 @@ def action_dim(env: Any) -> int:
     return int(getattr(env, "action_dim", 1))
 
 
-def runs_platoon(spec: str) -> bool:
-    """Whether `workers.env` names the platoon env (the one the IDM and GLOSA baselines drive)."""
-    return (DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)) == DEFAULT_ENV
-
-
 def resolve(spec: str) -> EnvFactory:
     if spec.startswith(GYMNASIUM_PREFIX):
         from ars_workers.from_gymnasium import factory as gymnasium_factory

@@ -305,11 +305,22 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict
     if compare:
         learning_curves(run_dir, compare, out / "learning_curves.png")
     eval_json = run_dir / "eval.json"
+    platoon = snap.config.workers.runs_platoon
     if eval_json.exists():
         results = json.loads(eval_json.read_text())["controllers"]
     else:
         seeds = evaluation.split_seeds(snap.config, "test", episodes)
-        results = evaluation.evaluate(pool, ["ars", "idm", "glosa"], seeds, snap.params(), snap.config)
+        controllers = ["ars", "idm", "glosa"] if platoon else ["ars"]
+        results = evaluation.evaluate(pool, controllers, seeds, snap.params(), snap.config)
+    if not platoon:  # another env (e.g. a gymnasium task): no vehicles, so no bars or time–space diagram
+        lines = [f"# Report: {snap.config.name} ({run_dir})", "",
+                 f"Iteration {snap.iteration}, config sha256 `{snap.config.sha256()[:16]}`, "
+                 f"env `{snap.config.workers.env}`.", "", "## Training", "", "![training curve](training.png)", "",
+                 *(["## Learning curves against deep RL (validation seeds)", "",
+                    "![learning curves](learning_curves.png)", ""] if compare else []),
+                 "## Evaluation (test seeds)", "", evaluation.markdown_table(results), ""]
+        (out / "README.md").write_text("\n".join(lines))
+        return out
     seed = results["ars"]["episodes"][0]["seed"] if "ars" in results else snap.config.seeds.test[0]
     trajectories = _trajectories(pool, snap, seed)
     controller_bars(results, out / "controllers.png")
@@ -341,6 +352,13 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
         groups.setdefault(key or doc["sweep"], []).append(cell)
     training_curves({k: [sweep_dir / "cells" / c["cell"] / "run" for c in cells] for k, cells in groups.items()},
                     out / "training.png")
+    table = (sweep_dir / "results.md").read_text().split("\n", 2)[-1]
+    first = load_snapshot(sweep_dir / "cells" / doc["cells"][0]["cell"] / "run")
+    if not first.config.workers.runs_platoon:  # no vehicles: the table and the training curves
+        lines = [f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
+                 "## Training curves (seeds overlaid)", "", "![training curves](training.png)", ""]
+        (out / "README.md").write_text("\n".join(lines))
+        return out
     controllers = [c for c in ("ars", "idm", "glosa") if any(f"{c}_energy_wh" in r for r in doc["rows"])]
     grid_bars(doc["rows"], controllers, out / "grid.png")
     distributions(groups, controllers, out / "distributions.png")
@@ -358,7 +376,6 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
         episodes = _trajectories(pool, snap, seed)
         rows.append({f"ARS {name}".strip(): episodes["ars"], "IDM": episodes["idm"]})
     time_space(rows, snap.config.scenario.lane_length, out / "timespace.png")
-    table = (sweep_dir / "results.md").read_text().split("\n", 2)[-1]
     lines = [
         f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
         "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
