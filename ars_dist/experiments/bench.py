@@ -210,7 +210,7 @@ def run_env(config: Config, directions: tuple[int, ...] = (8, 32, 64, 128, 230))
     out["parallel_efficiency"] = runs[2][0].busy_s / (2 * runs[2][0].wall_s)
     pair_s = runs[2][0].wall_s / config.ars.directions  # wall per direction on 2 workers
     out["theta_shape"] = list(shape)
-    growth = {}
+    growth: dict[str, dict[str, dict[str, float]]] = {}
     for label, size, dim in (("this_env", int(np.prod(shape)), shape[-1]), ("humanoid_17x376", 17 * 376, 376)):
         growth[label] = {}
         for k in directions:
