@@ -220,6 +220,28 @@ def drl_tuning_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+def bench_env_table(path: Path) -> str:
+    """`ars-dist bench` on a non-platoon env: throughput on 1 and 2 workers, then the driver's own work
+    per iteration as K grows (this env's θ and Humanoid's 17 × 376)."""
+    doc = _load(path)
+    w1, w2 = doc["workers_1"], doc["workers_2"]
+    lines = [f"| {doc['env']} (θ {' × '.join(map(str, doc['theta_shape']))}, K = {doc['directions']}) | 1 worker "
+             "| 2 workers |", "|---|---:|---:|",
+             f"| rollouts/s | {w1['rollouts_per_s']:.1f} | {w2['rollouts_per_s']:.1f} |",
+             f"| env steps/s | {w1['env_steps_per_s']:.0f} | {w2['env_steps_per_s']:.0f} |",
+             f"| scaling (1-worker / 2-worker wall) | – | {doc['scaling_1_over_2']:.2f} |",
+             f"| parallel efficiency | – | {doc['parallel_efficiency']:.2f} |",
+             f"| driver overhead in a training iteration | – | {100 * doc['driver_overhead']:.2f} % |", "",
+             "| K | driver work per iteration, this θ (ms) | share of the iteration | "
+             "driver work, Humanoid's θ (ms) | share at this env's rollout rate |", "|---:|---:|---:|---:|---:|"]
+    mine, humanoid = doc["driver_cost_by_directions"]["this_env"], doc["driver_cost_by_directions"]["humanoid_17x376"]
+    for k in mine:
+        a, b = mine[k], humanoid[k]
+        lines.append(f"| {k} | {1000 * a['total_s']:.2f} | {100 * a['share_of_iteration_at_this_env_rate']:.3f} % | "
+                     f"{1000 * b['total_s']:.2f} | {100 * b['share_of_iteration_at_this_env_rate']:.3f} % |")
+    return "\n".join(lines)
+
+
 # Mania et al. (2018), Table 1: the reward threshold and ARS V2-t's average episodes to reach it (3 seeds),
 # on the MuJoCo 1.31 "-v1" tasks.
 MANIA_TABLE1 = {"Swimmer": (325, 427), "Hopper": (3120, 1973), "HalfCheetah": (3430, 1707), "Walker2d": (4390, 24000),
@@ -256,7 +278,8 @@ def mania_table(folder: Path) -> str:
 
 KINDS = {"bench": bench_table, "drl_tuning": drl_tuning_table, "bench_growth": bench_growth_table,
          "eval": eval_table, "per_seed": per_seed_table,
-         "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table}
+         "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
+         "bench_env": bench_env_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
