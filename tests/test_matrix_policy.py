@@ -163,9 +163,10 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
         resolve("gymnasium:Pendulum-v1")(Config().replace(**{"workers.env_kwargs": {"no_such_arg": 1}}))
 
 
-def test_a_gymnasium_sweep_tabulates_returns(ray_local, tmp_path: Path) -> None:
+def test_a_gymnasium_sweep_tabulates_returns(tmp_path: Path) -> None:
+    """`ars-dist sweep` and `report` on a gymnasium task, and Mania et al.'s table from the published folder."""
     pytest.importorskip("gymnasium")
-    from ars_dist.experiments import sweep
+    from ars_dist.experiments import results_tables
 
     spec = tmp_path / "pend.yaml"
     spec.write_text(f"""
@@ -178,21 +179,23 @@ grid:
 controllers: [ars]
 parallel: 2
 """)
-    from ars_dist.experiments import report
-
-    sw = sweep.load_sweep(spec)
-    pool = WorkerPool(sw.base, 2)
-    try:
-        results = sweep.run(sw, pool, tmp_path / "out")
-        page = report.report_sweep(tmp_path / "out", pool) / "README.md"
-    finally:
-        pool.shutdown()
+    out = tmp_path / "out"
+    proc = run_cli("sweep", str(spec), "--out", str(out))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    results = json.loads((out / "results.json").read_text())["cells"]
     mean = np.mean([r["controllers"]["ars"]["return"] for r in results])
     assert [len(r["learning_curve"]) for r in results] == [2, 2]
-    assert f"| 2 | {mean:.1f} |" in (tmp_path / "out" / "results.md").read_text()
-    text = page.read_text()  # no vehicles: the table and the training curves, no platoon figures
+    assert f"| 2 | {mean:.1f} |" in (out / "results.md").read_text()
+    proc = run_cli("report", str(out))
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    text = (out / "report" / "README.md").read_text()  # no vehicles: the table and the curves, no platoon figures
     assert f"| 2 | {mean:.1f} |" in text and "](training.png)" in text and "timespace" not in text
-    assert (page.parent / "training.png").stat().st_size > 1000
+    assert (out / "report" / "training.png").stat().st_size > 1000
+
+    results_tables.publish(out, tmp_path / "results" / "mania" / "pendulum")
+    first = min(r["learning_curve"][0]["eval_return"] for r in results)  # both seeds reach it at their first eval
+    row = results_tables.mania_table(tmp_path / "results" / "mania", {"Pendulum": (first, 0)}).splitlines()[2]
+    assert row.startswith(f"| Pendulum-v1 | {first} | 0 | 4, 4 | 2/2 | 8 | {mean:.0f} ± ")
 
 
 def test_a_matrix_run_resumes_bit_for_bit(ray_local, tmp_path: Path) -> None:

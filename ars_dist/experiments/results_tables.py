@@ -253,7 +253,7 @@ def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int 
     return next((p["episodes"] for p in curve if p["eval_return"] >= threshold), None)
 
 
-def mania_table(folder: Path) -> str:
+def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1) -> str:
     """Mania et al.'s Table 1 rows from one sweep folder per task under `folder` (seeds on the grid):
     episodes to the threshold per training seed, the final policy's return on the test seeds, wall time."""
     import yaml
@@ -265,13 +265,13 @@ def mania_table(folder: Path) -> str:
         cells = _load(sweep_dir / "results.json")["cells"]
         config = yaml.safe_load((sweep_dir / "cells" / cells[0]["cell"] / "config.yaml").read_text())
         env_id = config["workers"]["env"].removeprefix("gymnasium:")
-        threshold, paper = MANIA_TABLE1[env_id.split("-")[0]]
+        threshold, episodes = paper[env_id.split("-")[0]]
         reached = [episodes_to_threshold(c["learning_curve"], threshold) for c in cells]
         finals = evaluation.spread([c["controllers"]["ars"]["return"] for c in cells])
         walls = [c["learning_curve"][-1]["elapsed_s"] for c in cells if c["learning_curve"]]
         trained = max(c["learning_curve"][-1]["episodes"] for c in cells if c["learning_curve"])
         per_seed = ", ".join("–" if r is None else str(r) for r in reached)
-        lines.append(f"| {env_id} | {threshold} | {paper} | {per_seed} | {sum(r is not None for r in reached)}/"
+        lines.append(f"| {env_id} | {threshold} | {episodes} | {per_seed} | {sum(r is not None for r in reached)}/"
                      f"{len(cells)} | {trained} | {_pm(finals, 0)} | {sum(walls) / len(walls):.0f} |")
     return "\n".join(lines)
 
