@@ -15,7 +15,7 @@ import numpy as np
 
 from ars_dist.experiments import evaluation
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, load_snapshot
+from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, RunDir, load_snapshot
 
 SMOOTHING = 0.8  # the paper's R_k ← 0.8 R_{k−1} + 0.2 R_k
 FIG_DPI = 100
@@ -253,14 +253,9 @@ def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Pat
 
 def _ars_curve(run_dir: Path) -> tuple[list[int], list[float], list[float]]:
     """(decision steps so far, training wall-clock so far, validation return) at ARS's evaluations."""
-    steps, walls, values, total = [], [], [], 0
-    for row in _rows(run_dir):
-        total += int(row.get("decision_steps") or 0)
-        if row.get("eval_return") is not None:
-            steps.append(total)
-            walls.append(float(row.get("elapsed_s") or 0.0))
-            values.append(float(row["eval_return"]))
-    return steps, walls, values
+    curve = RunDir(run_dir).learning_curve()
+    return ([p["env_steps"] for p in curve], [float(p["elapsed_s"] or 0.0) for p in curve],
+            [float(p["eval_return"]) for p in curve])
 
 
 def _drl_curve(folder: Path) -> tuple[list[int], list[float], list[float]]:

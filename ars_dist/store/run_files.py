@@ -211,8 +211,13 @@ class RunDir:
         "episodes to reach a threshold" read)."""
         curve, rollouts, steps = [], 0, 0
         path = self.path / METRICS_FILE
-        for line in path.read_text().splitlines() if path.exists() else []:
-            row = json.loads(line)
+        for line in path.read_text(errors="replace").splitlines() if path.exists() else []:
+            try:
+                row = json.loads(line)
+            except ValueError:  # a line cut by a crash
+                continue
+            if not isinstance(row, dict):
+                continue
             rollouts += int(row.get("rollouts") or 0)
             steps += int(row.get("decision_steps") or 0)
             if row.get("eval_return") is not None:
