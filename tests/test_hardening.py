@@ -131,7 +131,7 @@ def test_damaged_policy_files_are_exit_2(trained_run: Path, tmp_path: Path) -> N
     np.savez(buffer, **arrays)
     (tmp_path / "shape.npz").write_bytes(buffer.getvalue())
     line = _one_error_line(run_cli("inspect", str(tmp_path / "shape.npz"), timeout=60))
-    assert "theta must be 4 floats (one per observation), got shape (5,)" in line
+    assert "theta must be 4 floats or m × 4 (one column per observation), got shape (5,)" in line
 
 
 def _reseal(ckpt: Path) -> None:
