@@ -244,8 +244,9 @@ def bench_env_table(path: Path) -> str:
 
 # Mania et al. (2018), Table 1: the reward threshold and ARS V2-t's average episodes to reach it (3 seeds),
 # on the MuJoCo 1.31 "-v1" tasks.
-MANIA_TABLE1 = {"Swimmer": (325, 427), "Hopper": (3120, 1973), "HalfCheetah": (3430, 1707), "Walker2d": (4390, 24000),
-                "Ant": (3580, 20800), "Humanoid": (6000, 142600)}
+MANIA_TABLE1: dict[str, tuple[float, int]] = {
+    "Swimmer": (325, 427), "Hopper": (3120, 1973), "HalfCheetah": (3430, 1707), "Walker2d": (4390, 24000),
+    "Ant": (3580, 20800), "Humanoid": (6000, 142600)}
 
 
 def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int | None:
