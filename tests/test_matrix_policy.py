@@ -223,3 +223,17 @@ def test_the_platoon_env_names_agree_with_the_factory() -> None:
 
     assert set(PLATOON_ENVS) == {"default", DEFAULT_ENV, *(k for k, v in RENAMED.items() if v == DEFAULT_ENV)}
     assert Config().workers.runs_platoon and not Config().replace(**LQR).workers.runs_platoon
+
+
+def test_trust_rule_for_gymnasium_ids() -> None:
+    """A registered id runs gymnasium's own code; `gymnasium:pkg:Env-v0` would import pkg first: refused."""
+    import argparse
+
+    from ars_dist import cli
+
+    plain = Config().replace(**{"workers.env": "gymnasium:Pendulum-v1"})
+    cli._check_trusted(plain, Path("run"), argparse.Namespace())  # no error
+    foreign = Config().replace(**{"workers.env": "gymnasium:some_pkg:Env-v0"})
+    with pytest.raises(cli.BadInput, match="names workers.env 'gymnasium:some_pkg:Env-v0', which is not built"):
+        cli._check_trusted(foreign, Path("run"), argparse.Namespace())
+    cli._check_trusted(foreign, Path("run"), argparse.Namespace(trust=True))  # --trust lets it through

@@ -219,14 +219,15 @@ def train(
     """Iterate from `state` (fresh when None) up to `ars.iterations`; `note` goes into the first metrics
     row of this session (e.g. the config changes a forced resume made)."""
     names = pool.observation_names_for(config)
-    shape = theta_shape(pool.action_dim_for(config), len(names))
+    actions = pool.action_dim_for(config)
+    shape = theta_shape(actions, len(names))
     if state is None:
-        state = TrainState.initial(len(names), pool.action_dim_for(config))
+        state = TrainState.initial(len(names), actions)
         run.save_policy(PolicySnapshot(state.theta, state.stats, 0, config, names))
     elif state.theta.shape != shape:
         raise checkpoints.CheckpointError(
             f"checkpoint θ has shape {state.theta.shape} but the env needs {shape} "
-            f"({len(names)} observations, {shape[0] if len(shape) == 2 else 1} action(s))")
+            f"({len(names)} observations, {actions} action(s))")
     log = None
     if config.logging.mcap != "none" and state.iteration < config.ars.iterations:
         log = rollout_log.RolloutLog(run.path / "rollouts", config, first_iteration=state.iteration)
