@@ -122,6 +122,15 @@ def _check_env_factory(config: config_mod.Config) -> None:
         resolve(config.workers.env)
     except EnvFactoryError as err:
         raise BadInput(str(err)) from None
+    if config.workers.runs_platoon and config.scenario.kind == "network":
+        # the user's network, route and signals checked here (pure XML), so a bad one is one line, exit 2
+        from ars_workers.platoon.scenario import ScenarioError
+        from ars_workers.route.scenario import check
+
+        try:
+            check(config.scenario)
+        except ScenarioError as err:
+            raise BadInput(str(err)) from None
 
 
 def _check_trusted(config: config_mod.Config, source: Path, args: argparse.Namespace) -> None:

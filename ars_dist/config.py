@@ -103,6 +103,37 @@ class Vehicles(_Section):
     battery_initial_charge: float = Field(0.5, gt=0, lt=1)
 
 
+class CorridorSignal(_Section):
+    """One fixed-time signal of a generated corridor: a two-phase program (the main road, then the cross
+    street, each followed by a yellow), started `offset` s into its cycle."""
+
+    spacing: float = Field(300.0, ge=50, le=10000)  # from the previous signal's stop line (the first: the route start)
+    green: float = Field(30.0, gt=0, le=600)
+    yellow: float = Field(3.0, gt=0, le=60)
+    cross_green: float | None = Field(None, gt=0, le=600)  # the cross street's green (default: green)
+    offset: float = Field(0.0, ge=0, le=3600)
+
+
+class Corridor(_Section):
+    """A straight one-lane main road through k consecutive signalized 4-arm junctions (DESIGN: beyond the
+    paper). Background: `scenario.demand_veh_per_hour` through the whole main road, and
+    `cross_demand_veh_per_hour` straight across each junction, each way."""
+
+    signals: list[CorridorSignal] = Field(min_length=1, max_length=20)
+    exit_length: float = Field(300.0, ge=50, le=10000)  # after the last signal
+    cross_length: float = Field(200.0, ge=50, le=10000)  # each cross-street arm
+    cross_demand_veh_per_hour: float = Field(150.0, ge=0, le=3600)
+
+
+class Flow(_Section):
+    """Background demand on a user network: seeded Poisson arrivals from `origin` to `destination` (edge ids;
+    SUMO-independent shortest path by length)."""
+
+    origin: str = Field(min_length=1)
+    destination: str = Field(min_length=1)
+    veh_per_hour: float = Field(gt=0, le=3600)
+
+
 class Scenario(_Section):
     lane_length: float = Field(500.0, gt=50, le=10000)
     speed_limit: float = Field(13.88, gt=0, le=70)
@@ -114,9 +145,40 @@ class Scenario(_Section):
     signal: Signal = Signal()
     idm: IDM = IDM()
     vehicles: Vehicles = Vehicles()
+    # Beyond the paper's one intersection: a generated corridor, or the user's own network (a .net.xml,
+    # the platoon's route as edge ids or an origin and destination, fixed-time programs from the network
+    # or additional files, background demand from route files and/or `background` flows). Relative
+    # paths are resolved against the config file's folder when it is loaded.
+    corridor: Corridor | None = None
+    network: str | None = None
+    route: list[str] | None = None
+    origin: str | None = None
+    destination: str | None = None
+    additional_files: list[str] = Field(default_factory=list)
+    route_files: list[str] = Field(default_factory=list)
+    background: list[Flow] = Field(default_factory=list)
+
+    @property
+    def kind(self) -> str:
+        """intersection (the paper's), corridor or network."""
+        return "corridor" if self.corridor is not None else "network" if self.network is not None else "intersection"
 
     @model_validator(mode="after")
     def _check(self) -> Scenario:
+        if self.corridor is not None and self.network is not None:
+            raise ValueError("corridor and network exclude each other: give one")
+        user_keys = ("route", "origin", "destination", "additional_files", "route_files", "background")
+        if self.network is None:
+            given = [k for k in user_keys if getattr(self, k)]
+            if given:
+                raise ValueError(f"{given[0]} needs scenario.network (a .net.xml)")
+        else:
+            if self.route is not None and (self.origin or self.destination):
+                raise ValueError("route and origin/destination exclude each other: give one")
+            if self.route is None and not (self.origin and self.destination):
+                raise ValueError("network needs scenario.route (edge ids) or scenario.origin and scenario.destination")
+            if self.route is not None and not self.route:
+                raise ValueError("route must list at least one edge id")
         lo, hi = self.preload
         if not 0 <= lo <= hi <= 7200:
             raise ValueError("preload must be [low, high] with 0 ≤ low ≤ high ≤ 7200 s")
@@ -419,7 +481,30 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Config:
         raise ConfigError(f"{path}: config must be a YAML mapping")
     for key, value in parse_overrides(overrides or []).items():
         _set_dotted(data, key, value)
+    _resolve_scenario_paths(data, path.parent)
     return from_dict(data)
+
+
+SCENARIO_PATH_KEYS = ("network", "additional_files", "route_files")
+
+
+def _resolve_scenario_paths(data: dict[str, Any], folder: Path) -> None:
+    """Relative scenario file paths → absolute, against the config file's folder (so a config and its
+    network travel together, and the run folder's saved config still finds them)."""
+    scenario = data.get("scenario")
+    if not isinstance(scenario, dict):
+        return
+
+    def absolute(value: Any) -> Any:
+        return str((folder / value).resolve()) if isinstance(value, str) and value and not Path(value).is_absolute() \
+            else value
+
+    for key in SCENARIO_PATH_KEYS:
+        value = scenario.get(key)
+        if isinstance(value, list):
+            scenario[key] = [absolute(v) for v in value]
+        elif value is not None:
+            scenario[key] = absolute(value)
 
 
 def dump_yaml(config: Config) -> str:

@@ -48,12 +48,26 @@ def action_dim(env: Any) -> int:
     return int(getattr(env, "action_dim", 1))
 
 
+def platoon_env(config: Any) -> Env:
+    """The platoon env for the config's scenario: the paper's intersection, or a route through several
+    signals (a corridor or the user's network)."""
+    if config.scenario.kind == "intersection":
+        from ars_workers.platoon.env import PlatoonEnv
+
+        return PlatoonEnv(config)
+    from ars_workers.route.env import RouteEnv
+
+    return RouteEnv(config)
+
+
 def resolve(spec: str) -> EnvFactory:
     if spec.startswith(GYMNASIUM_PREFIX):
         from ars_workers.from_gymnasium import factory as gymnasium_factory
 
         return gymnasium_factory(spec[len(GYMNASIUM_PREFIX):])
     spec = DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)
+    if spec == DEFAULT_ENV:
+        return platoon_env
     module_name, _, attr = spec.partition(":")
     try:
         module = importlib.import_module(module_name)

@@ -108,18 +108,15 @@ class PlatoonEnv:
             self._sim = traci
         self.config = config
         sc = config.scenario
-        self.files = scenario_mod.build(sc, cache_dir)
         self.dt = sc.step_length
         self.substeps = max(1, round(config.mdp.decision_interval / self.dt))
-        self.lane_length = self.files.approach_length
         self.vmax = sc.speed_limit
         self.n = sc.platoon.hdvs
-        self.layout = ObservationLayout(self.n)
+        self._setup_scenario(cache_dir)
         self.observation_names = self.layout.names()
         self.obs_dim = self.layout.dim
         self.record_steps = record_steps
         self.record_decisions = False  # one record per decision step, for the MCAP rollout logs
-        self._ego_link = self.files.ego_link_indices[0]
         self._workdir = _private_workdir()
         self._cleanup = weakref.finalize(self, shutil.rmtree, self._workdir, True)
         self._error_log = self._workdir / "sumo-errors.log"
@@ -138,6 +135,14 @@ class PlatoonEnv:
         )
 
     # ------------------------------------------------------------------ lifecycle
+    def _setup_scenario(self, cache_dir: Path | None) -> None:
+        """The scenario's files and the facts read from them: the paper's intersection (a route env
+        builds its own)."""
+        self.files = scenario_mod.build(self.config.scenario, cache_dir)
+        self.lane_length = self.files.approach_length  # the distance the platoon's trip is accounted over
+        self.layout = ObservationLayout(self.n)
+        self._ego_link = self.files.ego_link_indices[0]
+
     def _sumo_args(self, seed: int) -> list[str]:
         return self.files.sumo_args() + [
             "--step-length", repr(self.dt),
@@ -230,19 +235,18 @@ class PlatoonEnv:
         preload_rng, preload_demand_rng = demand.episode_rngs(preload_seed)
         preload = demand.preload_time(preload_rng, sc)
         until = preload + self.config.mdp.horizon
-        arrivals = demand.background(preload_demand_rng, sc, until=until)
+        arrivals = self._background(preload_demand_rng, until)
         if warm:  # the pre-load is slot (seed mod P)'s; what arrives after t_p is still this seed's own
-            later = demand.background(demand.episode_rngs(seed)[1], sc, until=until, prefix="bgx")
+            later = self._background(demand.episode_rngs(seed)[1], until, prefix="bgx")
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
         self._preload(seed, preload_seed, preload, [a for a in arrivals if a.depart <= preload])
         t0 = sim.simulation.getTime()  # a car added now for this time is inserted by the next step, on time
         # ego-approach arrivals due while the platoon enters queue behind it (platoon integrity)
-        arrivals = demand.hold_back(arrivals, scenario_mod.EGO_APPROACH, t0, t0 + (self.n + 1) * sc.platoon.headway,
-                                    self.dt)
+        arrivals = self._hold_back(arrivals, t0, t0 + (self.n + 1) * sc.platoon.headway)
         for a in arrivals:
             if a.depart > preload:
                 self.add_background(a)
-        route = f"r_{scenario_mod.EGO_APPROACH}_{scenario_mod.EGO_EXIT}"
+        route = self._platoon_route()
         depart_speed = depart_speed_arg(sc.platoon.depart_speed)
         ids = [EGO_ID] + [hdv_id(i) for i in range(1, self.n + 1)]
         vehicles = []
@@ -264,6 +268,17 @@ class PlatoonEnv:
         while self._current().vehicles[0].depart is None and not self._current().ended_by:
             self._sim_step(math.inf)
         return self._observe()
+
+    def _background(self, rng: np.random.Generator, until: float, prefix: str = "bg") -> list[demand.Arrival]:
+        """The episode's background arrivals up to `until`."""
+        return demand.background(rng, self.config.scenario, until=until, prefix=prefix)
+
+    def _hold_back(self, arrivals: list[demand.Arrival], start: float, end: float) -> list[demand.Arrival]:
+        """Arrivals on the platoon's entry edge while it enters queue behind it (see demand.hold_back)."""
+        return demand.hold_back(arrivals, scenario_mod.EGO_APPROACH, start, end, self.dt)
+
+    def _platoon_route(self) -> str:
+        return f"r_{scenario_mod.EGO_APPROACH}_{scenario_mod.EGO_EXIT}"
 
     def _current(self) -> _Episode:
         """The episode reset() started (the simulation-side helpers run only inside one)."""
@@ -347,6 +362,14 @@ class PlatoonEnv:
     def _ego_link_state(self) -> str:
         return self._sim.trafficlight.getRedYellowGreenState(scenario_mod.TLS_ID)[self._ego_link]
 
+    def _ego_to_line(self) -> float | None:
+        """The ego's distance to its (next) stop line; None once it has crossed (the policy no longer acts)."""
+        return None if self._ego_crossed else self.lane_length - self._sim.vehicle.getLanePosition(EGO_ID)
+
+    def _free_speed(self) -> float:
+        """The ego's free speed (its IDM's desired speed and the cap of its speed command)."""
+        return self.vmax
+
     def _command_ego(self, a_tilde: float, link_state: str) -> dict[str, float] | None:
         """Apply a = min(ã, a_IDM) (`ego_control`) as a speed command; returns the step record."""
         sim = self._sim
@@ -358,9 +381,10 @@ class PlatoonEnv:
         leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x)
         gap = None if not leader or not leader[0] else leader[1] + self.config.scenario.idm.min_gap
         dv = v - (sim.vehicle.getSpeed(leader[0]) if leader and leader[0] else 0.0)
-        d = None if self._ego_crossed else self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
-        a_idm, a = ego_acceleration(a_tilde, v, self.vmax, gap, dv, d, link_state, mdp, self._idm)
-        v_cmd = min(max(v + a * self.dt, 0.0), self.vmax)
+        d = self._ego_to_line()
+        vmax = self._free_speed()
+        a_idm, a = ego_acceleration(a_tilde, v, vmax, gap, dv, d, link_state, mdp, self._idm)
+        v_cmd = min(max(v + a * self.dt, 0.0), vmax)
         sim.vehicle.setSpeed(EGO_ID, v_cmd)
         ep.last_command = v_cmd
         ep.last_accel_cmd = a
@@ -389,7 +413,7 @@ class PlatoonEnv:
                 if veh.vid == vid:
                     veh.depart = sim.vehicle.getDeparture(vid)
                     # distance counts from the lane start (its front is inserted `length` in): Σ Δx = L
-                    veh.last_pos = sim.vehicle.getLanePosition(vid)
+                    veh.last_pos = self._start_distance(vid)
                     veh.step_distance += veh.last_pos
         if record is not None and ep.records is not None and not self._ego_arrived:
             record.update(t=now, v_applied=sim.vehicle.getSpeed(EGO_ID), a_applied=sim.vehicle.getAcceleration(EGO_ID))
@@ -405,7 +429,6 @@ class PlatoonEnv:
         """Integrate each active platoon vehicle's energy (Wh/s × Δt) and detect stop-line crossings."""
         sim = self._sim
         ep = self._current()
-        approach = self.files.approach_edge
         decel_limit = self.config.scenario.idm.decel
         window = self.config.mdp.energy_after_line
         arrived = set(sim.simulation.getArrivedIDList()) if window > 0 else set()
@@ -430,13 +453,7 @@ class PlatoonEnv:
             if sim.vehicle.getAcceleration(veh.vid) < -decel_limit - 1e-6:
                 ep.emergency_brakes += 1
             veh.count_stop(sim.vehicle.getSpeed(veh.vid))
-            if sim.vehicle.getRoadID(veh.vid) == approach:
-                pos = sim.vehicle.getLanePosition(veh.vid)
-                veh.step_distance += pos - veh.last_pos
-                veh.last_pos = pos
-            else:
-                veh.step_distance += self.lane_length - veh.last_pos
-                veh.last_pos = self.lane_length
+            if self._advance(veh, now):
                 veh.cross = now
                 veh.cross_signal = link_state
                 veh.odometer_at_cross = sim.vehicle.getDistance(veh.vid)
@@ -444,6 +461,23 @@ class PlatoonEnv:
                     self._close_window(veh)
                 if veh.vid == EGO_ID:
                     self._ego_crossed = True
+
+    def _advance(self, veh: VehicleLedger, now: float) -> bool:
+        """Credit the distance `veh` drove this step; True when it has just crossed the stop line (the
+        last one of its trip)."""
+        sim = self._sim
+        if sim.vehicle.getRoadID(veh.vid) == self.files.approach_edge:
+            pos = sim.vehicle.getLanePosition(veh.vid)
+            veh.step_distance += pos - veh.last_pos
+            veh.last_pos = pos
+            return False
+        veh.step_distance += self.lane_length - veh.last_pos
+        veh.last_pos = self.lane_length
+        return True
+
+    def _start_distance(self, vid: str) -> float:
+        """Where a just-inserted car's front is along its trip (it is inserted `length` in)."""
+        return float(self._sim.vehicle.getLanePosition(vid))
 
     def _close_window(self, veh: VehicleLedger) -> None:
         """End of the energy window: read SUMO's battery device there (the accounting check)."""
