@@ -94,7 +94,7 @@ def time_space(rows: list[dict[str, dict[str, Any]]], lane_length: float, path: 
     for row_axes, episodes in zip(axes, rows, strict=True):
         for ax, (name, info) in zip(row_axes, episodes.items(), strict=False):
             scatter = _time_space_panel(ax, name, info, lane_length) or scatter
-        row_axes[0].set_ylabel("position on the approach (m)")
+        row_axes[0].set_ylabel("position on the approach, or along the route (m)")
     if scatter is not None:
         fig.colorbar(scatter, ax=axes.ravel().tolist(), label="speed (m/s)")
     fig.savefig(path, dpi=FIG_DPI)
@@ -105,16 +105,23 @@ def _time_space_panel(ax, name: str, info: dict[str, Any], lane_length: float):
     records = info.get("decision_records", [])
     t0 = records[0]["sim_time"] if records else 0.0
     scatter = None
+    # a route scenario's records say where the ego's next stop line is and its link's state there
+    on_route = bool(records) and "stop_line" in records[0]
+    top = max(r["stop_line"] for r in records) if on_route else lane_length
     for vid in [v["id"] for v in records[0]["vehicles"]] if records else []:
         pts = [(r["sim_time"] - t0, v["position"], v["speed"]) for r in records for v in r["vehicles"]
-               if v["id"] == vid and 0.0 < v["position"] < lane_length]
+               if v["id"] == vid and 0.0 < v["position"] < top]
         if pts:
             t, x, s = np.array(pts).T
             scatter = ax.scatter(t, x, c=s, cmap="viridis", vmin=0, vmax=14, s=4)
-    phases = [(r["sim_time"] - t0, r["signal_phase"]) for r in records]
-    for (ta, pa), (tb, _pb) in zip(phases, phases[1:], strict=False):
-        colour = _SIGNAL_COLOURS["G" if pa == 0 else "y" if pa == 1 else "r"]
-        ax.plot([ta, tb], [lane_length, lane_length], color=colour, lw=5, solid_capstyle="butt")
+    if on_route:
+        letter = {"g": "G", "y": "y", "r": "r"}
+        bars = [(r["sim_time"] - t0, letter[r["signal_class"]], r["stop_line"]) for r in records]
+    else:
+        bars = [(r["sim_time"] - t0, "G" if r["signal_phase"] == 0 else "y" if r["signal_phase"] == 1 else "r",
+                 lane_length) for r in records]
+    for (ta, state, line), (tb, _s, _l) in zip(bars, bars[1:], strict=False):
+        ax.plot([ta, tb], [line, line], color=_SIGNAL_COLOURS[state], lw=5, solid_capstyle="butt")
     ax.set_title(f"{name}: energy {info['energy_per_vehicle_wh']:.1f} Wh/veh, "
                  f"delay {info['delay_per_vehicle_s']:.1f} s/veh", fontsize=9)
     ax.set_xlabel("time since the platoon entered (s)")

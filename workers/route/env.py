@@ -192,6 +192,11 @@ class RouteEnv(PlatoonEnv):
 
     def _decision_record(self, obs: np.ndarray, a_tilde: float, reward: float) -> dict[str, Any]:
         record = super()._decision_record(obs, a_tilde, reward)
+        at, ego = self.layout, self._current().vehicles[0]
+        # the report's time-space figure draws the ego's next stop line and its link's state there
+        record["signal_class"] = signal_plan.LINK_CLASSES[int(np.argmax(obs[at.signal_phase]))]
+        record["stop_line"] = self._route_pos(EGO_ID) + obs[at.ego_distance] if ego.active and \
+            not self._ego_arrived else self.plan.length
         for row in record["vehicles"]:  # metres along the route, not the paper's lane positions
             vid = row["id"]
             active = any(v.vid == vid and v.active for v in self._current().vehicles)
