@@ -61,6 +61,33 @@ class Platoon(_Section):
     # paper's set-up would have used) = a platoon starting from standstill, its kinetic energy paid for
     # inside the energy window; "max" = the highest safe speed ≤ V_max, as a platoon from upstream.
     depart_speed: Literal["max"] | float = 0.0
+    # Who is automated, front to back: "C" a CAV (every CAV runs the same linear policy on its own local
+    # state: itself and the cars behind it up to the next CAV), "H" a human (IDM) car. The lead is a CAV.
+    # Unset: the paper's "C" + hdvs × "H". A pattern sets `hdvs` to the number of cars behind the lead.
+    pattern: str | None = None
+
+    @model_validator(mode="before")
+    @classmethod
+    def _size_from_pattern(cls, data: Any) -> Any:
+        # the pattern decides the platoon's size (so `--set scenario.platoon.pattern=…` alone is enough)
+        if isinstance(data, dict) and isinstance(data.get("pattern"), str):
+            data = dict(data, hdvs=max(1, len(data["pattern"].split()) - 1))
+        return data
+
+    @field_validator("pattern")
+    @classmethod
+    def _pattern(cls, value: str | None) -> str | None:
+        if value is None:
+            return value
+        cars = value.split()
+        if not 2 <= len(cars) <= 8 or any(c not in ("C", "H") for c in cars) or cars[0] != "C":
+            raise ValueError(f"must be 2–8 cars 'C' (CAV) or 'H' (human) separated by spaces, the first a 'C' "
+                             f"(e.g. 'C H H C H H'), got {value!r}")
+        return " ".join(cars)
+
+    def members(self) -> tuple[str, ...]:
+        """'C' or 'H' per car, front to back."""
+        return tuple(self.pattern.split()) if self.pattern is not None else ("C",) + ("H",) * self.hdvs
 
     @field_validator("depart_speed", mode="before")
     @classmethod

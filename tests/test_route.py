@@ -158,3 +158,57 @@ def test_a_user_network_trains_and_a_broken_route_is_refused(ray_local, tmp_path
         f"error: scenario.route: edge 'A1B1' does not connect to 'C1D1' in {tmp_path / 'grid.net.xml'} "
         "(it leads to 'B1B0', 'B1C1', 'B1B2')")
     assert not (tmp_path / "bad_run").exists()
+
+
+def test_several_cavs_each_act_on_their_own_state(tmp_path: Path) -> None:
+    from ars_workers.platoon.env import PlatoonEnv
+
+    config = Config().replace(**{"scenario.platoon.pattern": "C H H C H H", "mdp.horizon": 150})
+    env = PlatoonEnv(config, cache_dir=tmp_path)
+    try:
+        assert env.vehicle_ids == ["cav", "hdv1", "hdv2", "cav3", "hdv4", "hdv5"] and env.cav_ids == ["cav", "cav3"]
+        assert env.obs_dim == 2 + 2 * 2 + 4 + 8  # each CAV sees itself and its own two human cars
+
+        def crossed(actions: list[float]) -> list[bool]:
+            obs, done = env.reset(200_000), False
+            assert obs.shape == (2, env.obs_dim)
+            while not done:
+                obs, _r, done, info = env.step(np.array(actions))
+                sim = env.simulation
+                for row, vid in zip(obs, env.cav_ids, strict=True):  # row j is CAV j's own state
+                    if env._vehicle(vid).active:
+                        assert row[0] == pytest.approx(500.0 - sim.vehicle.getLanePosition(vid))
+            return [row["crossed"] for row in info["vehicles"]]
+
+        # the second CAV braking holds back only its own group; the lead braking holds back everyone
+        assert crossed([3.0, -4.5]) == [True, True, True, False, False, False]
+        assert crossed([-4.5, 3.0]) == [False] * 6
+        assert crossed([3.0, 3.0]) == [True] * 6
+    finally:
+        env.close()
+
+
+def test_the_paper_pattern_keeps_its_theta_and_two_cavs_train(ray_local, tmp_path: Path) -> None:
+    from ars_dist.experiments.trainer import train
+    from ars_dist.pool.worker_pool import WorkerPool
+    from ars_dist.store.run_files import RunDir, theta_sha256
+
+    paper = load(CONFIGS / "quickstart.yaml").replace(**{"ars.iterations": 3, "logging.mcap": "none",
+                                                         "scenario.platoon.pattern": "C H H H"})
+    two = paper.replace(**{"scenario.platoon.pattern": "C H C H", "ars.iterations": 2})
+    pool = WorkerPool(paper, 2)
+    try:
+        state = train(paper, pool, RunDir.create(tmp_path / "paper", paper))
+        # the quickstart's 3-iteration θ without a pattern (README "Determinism"; 1 and 2 workers)
+        assert theta_sha256(state.theta) == "8d493075fddeace00b1d65212a4323ceb7fa90653600980f563d50b52a0b5988"
+        shared = train(two, pool, RunDir.create(tmp_path / "two", two))
+    finally:
+        pool.shutdown()
+    assert shared.theta.shape == (2 + 2 * 1 + 4 + 8,) and np.any(shared.theta != 0)
+    # both CAVs' states feed the statistics: two rows per decision
+    def decisions(run: str) -> int:
+        rows = [json.loads(line) for line in (tmp_path / run / "metrics.jsonl").read_text().splitlines()]
+        return sum(r["decision_steps"] for r in rows if "decision_steps" in r)
+
+    assert state.stats.count == decisions("paper")  # one CAV: one state per decision
+    assert shared.stats.count == 2 * decisions("two")

@@ -21,7 +21,12 @@ class PlatoonGymEnv(gym.Env):
 
     def __init__(self, config: Config | None = None, ego_mode: str = "policy"):
         self.config = config or Config()
-        self.platoon = PlatoonEnv(self.config)
+        if self.config.scenario.platoon.pattern is not None and self.config.scenario.platoon.members().count("C") > 1:
+            raise ValueError("scenario.platoon.pattern: the Gymnasium adapter drives one CAV; a platoon with "
+                             f"several ('{self.config.scenario.platoon.pattern}') trains with ars-dist only")
+        from ars_workers.env_factory import platoon_env
+
+        self.platoon: PlatoonEnv = platoon_env(self.config)  # type: ignore[assignment]
         self.ego_mode = ego_mode
         dim = self.platoon.obs_dim
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)

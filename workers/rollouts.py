@@ -33,4 +33,6 @@ def run_rollout(env: Env, seed: int, act: Callable[[np.ndarray], float], ego_mod
         total += float(reward)
         if not done:
             visited.append(obs)
-    return Rollout(total, len(visited), np.asarray(visited, dtype=np.float64), info)
+    states = np.asarray(visited, dtype=np.float64)
+    # an env with several agents sharing θ returns one state per agent: each is a sample of the statistics
+    return Rollout(total, len(visited), states.reshape(-1, states.shape[-1]) if states.ndim == 3 else states, info)

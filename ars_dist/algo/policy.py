@@ -30,6 +30,9 @@ class LinearPolicy:
 
     def __call__(self, x: np.ndarray) -> Any:
         if self._scaled.ndim == 1:
+            if np.ndim(x) == 2:  # one state per agent sharing θ (several CAVs in a platoon): one action each
+                shared = (np.asarray(x, dtype=np.float64) - self.mean) @ self._scaled
+                return np.where(np.isfinite(shared), shared, -np.inf)
             a = float(self._scaled @ (np.asarray(x) - self.mean))
             return a if math.isfinite(a) else -math.inf
         actions = self._scaled @ (np.asarray(x, dtype=np.float64) - self.mean)

@@ -71,6 +71,12 @@ def hdv_id(i: int) -> str:
     return f"hdv{i}"
 
 
+def platoon_ids(members: tuple[str, ...]) -> list[str]:
+    """Vehicle ids front to back: the lead CAV is `cav`, a later CAV at position i `cav<i>`, a human car
+    at position i `hdv<i>` (so the paper's 1+n platoon keeps cav, hdv1 … hdvn)."""
+    return [EGO_ID if i == 0 else f"cav{i}" if m == "C" else hdv_id(i) for i, m in enumerate(members)]
+
+
 @dataclass
 class _Episode:
     seed: int
@@ -86,7 +92,7 @@ class _Episode:
     decisions: int = 0
     ended_by: str = ""
     reward_sum: float = 0.0
-    last_command: float | None = None
+    last_command: dict[str, float] = field(default_factory=dict)  # per CAV: its last speed command
     last_accel_cmd: float = 0.0
     records: list[dict[str, float]] | None = field(default=None)
     decision_records: list[dict[str, Any]] | None = field(default=None)
@@ -111,7 +117,15 @@ class PlatoonEnv:
         self.dt = sc.step_length
         self.substeps = max(1, round(config.mdp.decision_interval / self.dt))
         self.vmax = sc.speed_limit
-        self.n = sc.platoon.hdvs
+        self.n = sc.platoon.hdvs  # cars behind the lead
+        members = sc.platoon.members()
+        self.vehicle_ids = platoon_ids(members)
+        # each CAV (its index in the platoon) and the human cars it observes: those behind it up to the next CAV
+        self.cav_index = [i for i, m in enumerate(members) if m == "C"]
+        self.cav_ids = [self.vehicle_ids[i] for i in self.cav_index]
+        self._groups = [list(range(c + 1, (self.cav_index + [len(members)])[j + 1]))
+                        for j, c in enumerate(self.cav_index)]
+        self.group_size = max(len(g) for g in self._groups)  # the local state's HDV slots (n for the paper)
         self._setup_scenario(cache_dir)
         self.observation_names = self.layout.names()
         self.obs_dim = self.layout.dim
@@ -126,8 +140,8 @@ class PlatoonEnv:
         self._saved_states: dict[tuple[int, float], Path] = {}  # (pre-load seed, t_p) → saved state
         self._saved_preload: tuple[int, float] | None = None  # the last one saved
         self._ep: _Episode | None = None
-        self._ego_crossed = False
-        self._ego_arrived = False
+        self._crossed: set[str] = set()  # CAVs past their (last) stop line: the policy no longer drives them
+        self._arrived: set[str] = set()  # CAVs SUMO has taken out of the network
         # A broken file can crash libsumo (and with it this process); SUMO's own binary tries it first.
         scenario_mod.preflight(self.files, self._sumo_args(0))
         self._idm = dict(
@@ -140,7 +154,7 @@ class PlatoonEnv:
         builds its own)."""
         self.files = scenario_mod.build(self.config.scenario, cache_dir)
         self.lane_length = self.files.approach_length  # the distance the platoon's trip is accounted over
-        self.layout = ObservationLayout(self.n)
+        self.layout = ObservationLayout(self.group_size)
         self._ego_link = self.files.ego_link_indices[0]
 
     def _sumo_args(self, seed: int) -> list[str]:
@@ -248,11 +262,10 @@ class PlatoonEnv:
                 self.add_background(a)
         route = self._platoon_route()
         depart_speed = depart_speed_arg(sc.platoon.depart_speed)
-        ids = [EGO_ID] + [hdv_id(i) for i in range(1, self.n + 1)]
         vehicles = []
-        for i, vid in enumerate(ids):
+        for i, vid in enumerate(self.vehicle_ids):
             depart = t0 + i * sc.platoon.headway
-            vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i == 0 else "hdv"
+            vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i in self.cav_index else "hdv"
             sim.vehicle.add(
                 vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
                 departSpeed=depart_speed,
@@ -263,11 +276,18 @@ class PlatoonEnv:
             cap_time=t0 + self.config.mdp.horizon, records=[] if self.record_steps else None,
             decision_records=[] if self.record_decisions else None,
         )
-        self._ego_crossed = False
-        self._ego_arrived = False
+        self._crossed, self._arrived = set(), set()
         while self._current().vehicles[0].depart is None and not self._current().ended_by:
-            self._sim_step(math.inf)
+            self._sim_step([math.inf] * len(self.cav_ids))
         return self._observe()
+
+    @property
+    def _ego_crossed(self) -> bool:
+        return EGO_ID in self._crossed
+
+    @property
+    def _ego_arrived(self) -> bool:
+        return EGO_ID in self._arrived
 
     def _background(self, rng: np.random.Generator, until: float, prefix: str = "bg") -> list[demand.Arrival]:
         """The episode's background arrivals up to `until`."""
@@ -286,8 +306,9 @@ class PlatoonEnv:
             raise RuntimeError("no episode: call reset() first")
         return self._ep
 
-    def step(self, action: float) -> tuple[np.ndarray, float, bool, dict[str, Any]]:
-        """Hold ã = `action` (clipped to [a_min, a_max]) for one decision interval."""
+    def step(self, action: Any) -> tuple[np.ndarray, float, bool, dict[str, Any]]:
+        """Hold ã = `action` (clipped to [a_min, a_max]) for one decision interval: a float, or one per
+        CAV (in platoon order) when the platoon has several."""
         ep = self._ep
         if ep is None or ep.ended_by:
             raise RuntimeError("step() called before reset() or after the episode ended")
@@ -295,15 +316,21 @@ class PlatoonEnv:
             raise RuntimeError("another env in this process reloaded the libsumo simulation during this episode: "
                                "one episode at a time per process (a second env can use workers.backend: traci)")
         mdp = self.config.mdp
-        if ep.ego_mode == "idm":
-            action = math.inf  # the null action: the ego is the Python IDM of eq. 1–2
-        elif ep.ego_mode == "glosa":
-            action = self._glosa_action()
-        elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
-            action = self._glosa_action() + action  # residual policy: θ = 0 is GLOSA
-        a_tilde = float(np.clip(action, mdp.a_min, mdp.a_max)) if not math.isnan(action) else mdp.a_min
+        actions = [action] if len(self.cav_ids) == 1 and np.ndim(action) == 0 else list(np.ravel(action))
+        if len(actions) != len(self.cav_ids):
+            raise ValueError(f"step() needs {len(self.cav_ids)} actions (one per CAV), got {len(actions)}")
+        a_tildes = []
+        for vid, act in zip(self.cav_ids, actions, strict=True):
+            if ep.ego_mode == "idm":
+                act = math.inf  # the null action: the ego is the Python IDM of eq. 1–2
+            elif ep.ego_mode == "glosa":
+                act = self._glosa_action(vid)
+            elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
+                act = self._glosa_action(vid) + act  # residual policy: θ = 0 is GLOSA
+            a_tildes.append(float(np.clip(act, mdp.a_min, mdp.a_max)) if not math.isnan(act) else mdp.a_min)
+        a_tilde = a_tildes[0]
         for _ in range(self.substeps):
-            self._sim_step(a_tilde)
+            self._sim_step(a_tildes)
             if ep.ended_by:
                 break
         ep.decisions += 1
@@ -323,31 +350,40 @@ class PlatoonEnv:
                 info["decision_records"] = ep.decision_records
         return obs, reward, done, info
 
-    def _glosa_action(self) -> float:
-        """IDM acceleration towards the GLOSA advisory speed (held for the decision interval)."""
+    def _vehicle(self, vid: str) -> VehicleLedger:
+        return self._current().vehicles[self.vehicle_ids.index(vid)]
+
+    def _glosa_action(self, vid: str = EGO_ID) -> float:
+        """IDM acceleration of CAV `vid` towards the GLOSA advisory speed (held for the decision interval)."""
         sim = self._sim
-        if self._ego_crossed or not self._current().vehicles[0].active:
+        if vid in self._crossed or not self._vehicle(vid).active:
             return math.inf
         sig = self.config.scenario.signal
-        d = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
+        d = self.lane_length - sim.vehicle.getLanePosition(vid)
         until = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - sim.simulation.getTime()
         v_adv = glosa.advisory_speed(
             d, sim.trafficlight.getPhase(scenario_mod.TLS_ID), until, [sig.green, sig.yellow] * 4, 0,
             self.vmax, self.config.baselines.glosa_min_speed,
         )
-        return idm_acceleration(sim.vehicle.getSpeed(EGO_ID), v_adv, None, 0.0, **self._idm)
+        return idm_acceleration(sim.vehicle.getSpeed(vid), v_adv, None, 0.0, **self._idm)
 
     def _decision_record(self, obs: np.ndarray, a_tilde: float, reward: float) -> dict[str, Any]:
-        """What the MCAP step channel carries, taken from the observation just made."""
+        """What the MCAP step channel carries, taken from the observation just made (the lead's, when
+        several CAVs each observe their own part of the platoon)."""
         ep = self._current()
         ego = ep.vehicles[0]
         applied = self._sim.vehicle.getAcceleration(EGO_ID) if ego.active and not self._ego_arrived else 0.0
         at = self.layout
-        vehicles = [{"id": ego.vid, "position": self.lane_length - obs[at.ego_distance], "speed": obs[at.ego_speed],
-                     "energy_wh": ego.energy_wh}]
-        for i, veh in enumerate(ep.vehicles[1:], start=1):
-            vehicles.append({"id": veh.vid, "position": obs[at.hdv_position(i)], "speed": obs[at.hdv_speed(i)],
-                             "energy_wh": veh.energy_wh})
+        if obs.ndim == 2:
+            vehicles = [{"id": veh.vid, "position": pos, "speed": speed, "energy_wh": veh.energy_wh}
+                        for veh, (pos, speed) in zip(ep.vehicles, self._lane_states(), strict=True)]
+            obs = obs[0]
+        else:
+            vehicles = [{"id": ego.vid, "position": self.lane_length - obs[at.ego_distance],
+                         "speed": obs[at.ego_speed], "energy_wh": ego.energy_wh}]
+            for i, veh in enumerate(ep.vehicles[1:], start=1):
+                vehicles.append({"id": veh.vid, "position": obs[at.hdv_position(i)], "speed": obs[at.hdv_speed(i)],
+                                 "energy_wh": veh.energy_wh})
         return {
             "sim_time": self._sim.simulation.getTime(), "ego_distance": obs[at.ego_distance],
             "ego_speed": obs[at.ego_speed],
@@ -358,53 +394,77 @@ class PlatoonEnv:
             "reward": reward,
         }
 
+    def _lane_states(self) -> list[tuple[float, float]]:
+        """(lane position, speed) of every platoon car, as the paper's state fills them (for records)."""
+        out = []
+        for veh in self._current().vehicles:
+            if veh.cross is not None:
+                out.append((self.lane_length, self.vmax))
+            elif veh.active:
+                out.append((self._sim.vehicle.getLanePosition(veh.vid), self._sim.vehicle.getSpeed(veh.vid)))
+            else:
+                out.append((0.0, 0.0))
+        return out
+
     # ------------------------------------------------------------------ one SUMO step
     def _ego_link_state(self) -> str:
+        return self._link_state(EGO_ID)
+
+    def _link_state(self, vid: str) -> str:
+        """The state of CAV `vid`'s link at its next signal (the paper's: every platoon car drives W → E)."""
         return self._sim.trafficlight.getRedYellowGreenState(scenario_mod.TLS_ID)[self._ego_link]
 
-    def _ego_to_line(self) -> float | None:
-        """The ego's distance to its (next) stop line; None once it has crossed (the policy no longer acts)."""
-        return None if self._ego_crossed else self.lane_length - self._sim.vehicle.getLanePosition(EGO_ID)
+    def _to_line(self, vid: str) -> float | None:
+        """CAV `vid`'s distance to its (next) stop line; None once it has crossed (the policy no longer acts)."""
+        return None if vid in self._crossed else self.lane_length - self._sim.vehicle.getLanePosition(vid)
 
-    def _free_speed(self) -> float:
-        """The ego's free speed (its IDM's desired speed and the cap of its speed command)."""
+    def _free_speed(self, vid: str) -> float:
+        """A CAV's free speed (its IDM's desired speed and the cap of its speed command)."""
         return self.vmax
 
-    def _command_ego(self, a_tilde: float, link_state: str) -> dict[str, float] | None:
-        """Apply a = min(ã, a_IDM) (`ego_control`) as a speed command; returns the step record."""
+    def _command_ego(self, a_tilde: float, link_state: str, vid: str = EGO_ID) -> dict[str, float] | None:
+        """Apply a = min(ã, a_IDM) (`ego_control`) to CAV `vid` as a speed command; returns the step record."""
         sim = self._sim
         ep = self._current()
         mdp = self.config.mdp
-        v = sim.vehicle.getSpeed(EGO_ID)
-        if ep.last_command is not None and abs(v - ep.last_command) > 1e-6:
+        v = sim.vehicle.getSpeed(vid)
+        last = ep.last_command.get(vid)
+        if last is not None and abs(v - last) > 1e-6:
             ep.overrides += 1  # SUMO's safety layer changed what we commanded last step
-        leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x)
+        leader = sim.vehicle.getLeader(vid, mdp.chi.x)
         gap = None if not leader or not leader[0] else leader[1] + self.config.scenario.idm.min_gap
         dv = v - (sim.vehicle.getSpeed(leader[0]) if leader and leader[0] else 0.0)
-        d = self._ego_to_line()
-        vmax = self._free_speed()
+        d = self._to_line(vid)
+        vmax = self._free_speed(vid)
         a_idm, a = ego_acceleration(a_tilde, v, vmax, gap, dv, d, link_state, mdp, self._idm)
         v_cmd = min(max(v + a * self.dt, 0.0), vmax)
-        sim.vehicle.setSpeed(EGO_ID, v_cmd)
-        ep.last_command = v_cmd
+        sim.vehicle.setSpeed(vid, v_cmd)
+        ep.last_command[vid] = v_cmd
+        if vid != EGO_ID:
+            return None
         ep.last_accel_cmd = a
         if ep.records is None:
             return None
         return {"d": -1.0 if d is None else d, "v": v, "a_tilde": a_tilde, "a_idm": a_idm, "a_cmd": a}
 
-    def _sim_step(self, a_tilde: float) -> None:
+    def _sim_step(self, a_tildes: list[float]) -> None:
+        """One SUMO step with each CAV's ã (platoon order)."""
         sim = self._sim
         ep = self._current()
         link_state = self._ego_link_state()
         record = None
-        ego = ep.vehicles[0]
-        if ep.ego_mode != "sumo_idm" and ego.depart is not None and not self._ego_arrived:
-            record = self._command_ego(a_tilde, link_state)
+        for index, vid, a_tilde in zip(self.cav_index, self.cav_ids, a_tildes, strict=True):
+            cav = ep.vehicles[index]
+            if ep.ego_mode != "sumo_idm" and cav.depart is not None and vid not in self._arrived:
+                commanded = self._command_ego(a_tilde, link_state if index == 0 else self._link_state(vid), vid)
+                record = commanded if index == 0 else record
         sim.simulationStep()
         ep.sumo_steps += 1
         now = sim.simulation.getTime()
-        if ego.depart is not None and EGO_ID in sim.simulation.getArrivedIDList():
-            self._ego_arrived = True
+        arrived_now = sim.simulation.getArrivedIDList()
+        for index, vid in zip(self.cav_index, self.cav_ids, strict=True):
+            if ep.vehicles[index].depart is not None and vid in arrived_now:
+                self._arrived.add(vid)
         self._account(now, link_state)
         # Registered after accounting: like SUMO's battery device, energy counts from the step after
         # insertion (the insertion step's value is a nominal one at the depart speed).
@@ -459,8 +519,8 @@ class PlatoonEnv:
                 veh.odometer_at_cross = sim.vehicle.getDistance(veh.vid)
                 if window <= 0:
                     self._close_window(veh)
-                if veh.vid == EGO_ID:
-                    self._ego_crossed = True
+                if veh.vid in self.cav_ids:
+                    self._crossed.add(veh.vid)
 
     def _advance(self, veh: VehicleLedger, now: float) -> bool:
         """Credit the distance `veh` drove this step; True when it has just crossed the stop line (the
@@ -502,29 +562,36 @@ class PlatoonEnv:
 
     # ------------------------------------------------------------------ observation and info
     def _observe(self) -> np.ndarray:
-        """State of eq. 3–11 (see `observation_names`)."""
+        """State of eq. 3–11 (see `observation_names`): the lead CAV's, or one row per CAV when the platoon
+        has several (each about itself and the human cars behind it up to the next CAV)."""
+        rows = [self._observe_cav(index, group) for index, group in zip(self.cav_index, self._groups, strict=True)]
+        return rows[0] if len(rows) == 1 else np.stack(rows)
+
+    def _observe_cav(self, index: int, group: list[int]) -> np.ndarray:
         sim = self._sim
         ep = self._current()
         mdp = self.config.mdp
         at = self.layout
         obs = np.zeros(at.dim)
-        ego_on = ep.vehicles[0].active
+        cav = ep.vehicles[index]
+        ego_on = cav.active
         if ego_on:
-            obs[at.ego_distance] = self.lane_length - sim.vehicle.getLanePosition(EGO_ID)
-            obs[at.ego_speed] = sim.vehicle.getSpeed(EGO_ID)
-        elif ep.vehicles[0].cross is not None:
+            obs[at.ego_distance] = self.lane_length - sim.vehicle.getLanePosition(cav.vid)
+            obs[at.ego_speed] = sim.vehicle.getSpeed(cav.vid)
+        elif cav.cross is not None:
             obs[at.ego_distance], obs[at.ego_speed] = 0.0, self.vmax
-        for i, veh in enumerate(ep.vehicles[1:], start=1):
-            if veh.cross is not None:
+        for i in range(1, self.group_size + 1):
+            veh = ep.vehicles[group[i - 1]] if i <= len(group) else None
+            if veh is None or veh.cross is not None:  # an empty slot reads as a car already across
                 obs[at.hdv_position(i)], obs[at.hdv_speed(i)] = self.lane_length, self.vmax
             elif veh.active:
                 obs[at.hdv_position(i)] = sim.vehicle.getLanePosition(veh.vid)
                 obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
-        leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x) if ego_on else None
+        leader = sim.vehicle.getLeader(cav.vid, mdp.chi.x) if ego_on else None
         if leader and leader[0]:
             obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
             obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
-            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(EGO_ID)
+            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(cav.vid)
         else:
             obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
         now = sim.simulation.getTime()
@@ -555,6 +622,8 @@ class PlatoonEnv:
             "sumo_steps": ep.sumo_steps,
             "decisions": ep.decisions,
         }
+        if len(self.cav_ids) > 1:
+            info["cavs"] = list(self.cav_ids)
         if ep.records is not None:
             info["records"] = ep.records
         return reward, info

@@ -36,7 +36,7 @@ class RouteEnv(PlatoonEnv):
         self.files = route_scenario.build(self.config.scenario, cache_dir)  # type: ignore[assignment]
         self.plan = self.files.plan  # type: ignore[attr-defined]
         self.lane_length = self.vmax * self.plan.free_flow_time(self.plan.length, self.vmax)
-        self.layout = RouteObservationLayout(self.n)
+        self.layout = RouteObservationLayout(self.group_size)
         self._passed: dict[str, list[float]] = {}  # vehicle → the times it crossed each signal so far
 
     # ------------------------------------------------------------------ where a car is on the route
@@ -98,29 +98,28 @@ class RouteEnv(PlatoonEnv):
         return super().reset(seed, ego_mode)
 
     # ------------------------------------------------------------------ the ego's next signal
-    def _next_signal(self) -> tuple[str, int, float, str] | None:
-        """(signal, the ego's link index there, distance to its stop line, link state), None once the ego
+    def _next_signal(self, vid: str = EGO_ID) -> tuple[str, int, float, str] | None:
+        """(signal, CAV `vid`'s link index there, distance to its stop line, link state), None once it
         has crossed the route's last signal (or before it is in the network)."""
-        ep = self._current()
-        if ep.vehicles[0].depart is None or self._ego_arrived or self._across(EGO_ID) >= len(self.plan.signals):
+        if self._vehicle(vid).depart is None or vid in self._arrived or self._across(vid) >= len(self.plan.signals):
             return None
-        sig = self.plan.signals[self._across(EGO_ID)]
-        for tls, link, distance, state in self._sim.vehicle.getNextTLS(EGO_ID):
+        sig = self.plan.signals[self._across(vid)]
+        for tls, link, distance, state in self._sim.vehicle.getNextTLS(vid):
             if tls == sig.tls:
                 return tls, int(link), float(distance), state
         # between leaving the approach and our crossing bookkeeping (the same step): at the line
         return sig.tls, -1, 0.0, "G"
 
-    def _ego_link_state(self) -> str:
-        nxt = self._next_signal()
+    def _link_state(self, vid: str) -> str:
+        nxt = self._next_signal(vid)
         return nxt[3] if nxt is not None else "G"
 
-    def _ego_to_line(self) -> float | None:
-        nxt = self._next_signal()
+    def _to_line(self, vid: str) -> float | None:
+        nxt = self._next_signal(vid)
         return None if nxt is None else nxt[2]
 
-    def _free_speed(self) -> float:
-        return min(self.vmax, self._sim.vehicle.getAllowedSpeed(EGO_ID))
+    def _free_speed(self, vid: str) -> float:
+        return min(self.vmax, self._sim.vehicle.getAllowedSpeed(vid))
 
     def _program(self, tls: str) -> list[tuple[float, str]]:
         """The (duration, state) phases SUMO runs at `tls` (fixed-time: read once per env)."""
@@ -136,46 +135,48 @@ class RouteEnv(PlatoonEnv):
         until = tl.getNextSwitch(tls) - self._sim.simulation.getTime()
         return signal_plan.link_schedule(self._program(tls), tl.getPhase(tls), until, link, horizon)
 
-    def _glosa_action(self) -> float:
-        nxt = self._next_signal()
+    def _glosa_action(self, vid: str = EGO_ID) -> float:
+        nxt = self._next_signal(vid)
         if nxt is None or nxt[1] < 0:
             return math.inf
         tls, link, distance, _state = nxt
         vmin = self.config.baselines.glosa_min_speed
         cycle = sum(d for d, _s in self._program(tls))
         schedule = self._link_schedule(tls, link, distance / vmin + cycle)
-        vmax = self._free_speed()
+        vmax = self._free_speed(vid)
         v_adv = signal_plan.advisory_speed(distance, signal_plan.green_windows(schedule), vmax, vmin)
-        return idm_acceleration(self._sim.vehicle.getSpeed(EGO_ID), v_adv, None, 0.0, **self._idm)
+        return idm_acceleration(self._sim.vehicle.getSpeed(vid), v_adv, None, 0.0, **self._idm)
 
     # ------------------------------------------------------------------ observation and info
-    def _observe(self) -> np.ndarray:
+    def _observe_cav(self, index: int, group: list[int]) -> np.ndarray:
         sim, plan, at = self._sim, self.plan, self.layout
         ep = self._current()
         mdp = self.config.mdp
         obs = np.zeros(at.dim)
-        ego_on = ep.vehicles[0].active
-        nxt = self._next_signal() if ego_on else None
-        # the stop line the platoon is measured to: the ego's next, the last one once the ego is across
-        target = plan.signals[min(self._across(EGO_ID), len(plan.signals) - 1)].line_pos
+        cav = ep.vehicles[index]
+        ego_on = cav.active
+        nxt = self._next_signal(cav.vid) if ego_on else None
+        # the stop line its group is measured to: the CAV's next, the last one once it is across
+        target = plan.signals[min(self._across(cav.vid), len(plan.signals) - 1)].line_pos
         if ego_on:
             obs[at.ego_distance] = nxt[2] if nxt is not None else 0.0
-            obs[at.ego_speed] = sim.vehicle.getSpeed(EGO_ID)
-        elif ep.vehicles[0].cross is not None:
+            obs[at.ego_speed] = sim.vehicle.getSpeed(cav.vid)
+        elif cav.cross is not None:
             obs[at.ego_distance], obs[at.ego_speed] = 0.0, self.vmax
-        for i, veh in enumerate(ep.vehicles[1:], start=1):
-            if veh.cross is not None:
+        for i in range(1, self.group_size + 1):
+            veh = ep.vehicles[group[i - 1]] if i <= len(group) else None
+            if veh is None or veh.cross is not None:  # an empty slot reads as a car already across
                 obs[at.hdv_position(i)], obs[at.hdv_speed(i)] = 0.0, self.vmax
             elif veh.active:
                 obs[at.hdv_position(i)] = max(0.0, target - self._route_pos(veh.vid))
                 obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
             else:  # not inserted yet: at the route's start, standing
                 obs[at.hdv_position(i)] = target
-        leader = sim.vehicle.getLeader(EGO_ID, mdp.chi.x) if ego_on else None
+        leader = sim.vehicle.getLeader(cav.vid, mdp.chi.x) if ego_on else None
         if leader and leader[0]:
             obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
             obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
-            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(EGO_ID)
+            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(cav.vid)
         else:
             obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
         if nxt is not None and nxt[1] >= 0:
@@ -193,15 +194,15 @@ class RouteEnv(PlatoonEnv):
     def _decision_record(self, obs: np.ndarray, a_tilde: float, reward: float) -> dict[str, Any]:
         record = super()._decision_record(obs, a_tilde, reward)
         at, ego = self.layout, self._current().vehicles[0]
+        obs = obs if obs.ndim == 1 else obs[0]
         # the report's time-space figure draws the ego's next stop line and its link's state there
         record["signal_class"] = signal_plan.LINK_CLASSES[int(np.argmax(obs[at.signal_phase]))]
         record["stop_line"] = self._route_pos(EGO_ID) + obs[at.ego_distance] if ego.active and \
             not self._ego_arrived else self.plan.length
         for row in record["vehicles"]:  # metres along the route, not the paper's lane positions
             vid = row["id"]
-            active = any(v.vid == vid and v.active for v in self._current().vehicles)
-            row["position"] = self._route_pos(vid) if active and not (vid == EGO_ID and self._ego_arrived) else \
-                float("nan")
+            active = self._vehicle(vid).active
+            row["position"] = self._route_pos(vid) if active and vid not in self._arrived else float("nan")
         return record
 
     def _episode_info(self) -> tuple[float, dict[str, Any]]:
