@@ -570,7 +570,6 @@ class PlatoonEnv:
     def _observe_cav(self, index: int, group: list[int]) -> np.ndarray:
         sim = self._sim
         ep = self._current()
-        mdp = self.config.mdp
         at = self.layout
         obs = np.zeros(at.dim)
         cav = ep.vehicles[index]
@@ -587,17 +586,22 @@ class PlatoonEnv:
             elif veh.active:
                 obs[at.hdv_position(i)] = sim.vehicle.getLanePosition(veh.vid)
                 obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
-        leader = sim.vehicle.getLeader(cav.vid, mdp.chi.x) if ego_on else None
-        if leader and leader[0]:
-            obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
-            obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
-            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(cav.vid)
-        else:
-            obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
+        self._fill_leader(obs, cav.vid, ego_on)
         now = sim.simulation.getTime()
         obs[at.signal_remaining] = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - now
         obs[at.signal_phase.start + sim.trafficlight.getPhase(scenario_mod.TLS_ID)] = 1.0
         return obs
+
+    def _fill_leader(self, obs: np.ndarray, vid: str, on_road: bool) -> None:
+        """Eq. 7–9: gap, speed and acceleration differences to the car ahead of `vid` (χ when none)."""
+        sim, at, mdp = self._sim, self.layout, self.config.mdp
+        leader = sim.vehicle.getLeader(vid, mdp.chi.x) if on_road else None
+        if leader and leader[0]:
+            obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
+            obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
+            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(vid)
+        else:
+            obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
 
     def _episode_info(self) -> tuple[float, dict[str, Any]]:
         """Per-vehicle e_i, d_i (eq. 14–15) and the episode totals; returns (ER reward, info)."""

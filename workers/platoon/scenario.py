@@ -13,6 +13,7 @@ import shutil
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -114,19 +115,26 @@ def build(scenario: Scenario, cache_dir: Path | None = None) -> ScenarioFiles:
     """Generated files for `scenario`, building them on first use."""
     cache_dir = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     final = cache_dir / scenario_hash(scenario)
-    if not (final / "meta.json").exists():
-        cache_dir.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=cache_dir))
-        try:
-            _generate(scenario, tmp)
-            try:
-                os.rename(tmp, final)  # atomic; a concurrent builder that won leaves `final` in place
-            except OSError:
-                if not (final / "meta.json").exists():
-                    raise
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+    cached_build(final, lambda out: _generate(scenario, out))
     return _load_meta(final)
+
+
+def cached_build(final: Path, generate: Callable[[Path], None]) -> None:
+    """Run `generate` into a fresh folder and rename it to `final` unless `final` is already built; the
+    rename is atomic, so concurrent builders on one machine leave one complete folder (meta.json last)."""
+    if (final / "meta.json").exists():
+        return
+    final.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=final.parent))
+    try:
+        generate(tmp)
+        try:
+            os.rename(tmp, final)  # a concurrent builder that won leaves `final` in place
+        except OSError:
+            if not (final / "meta.json").exists():
+                raise
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 def _load_meta(directory: Path) -> ScenarioFiles:

@@ -151,7 +151,6 @@ class RouteEnv(PlatoonEnv):
     def _observe_cav(self, index: int, group: list[int]) -> np.ndarray:
         sim, plan, at = self._sim, self.plan, self.layout
         ep = self._current()
-        mdp = self.config.mdp
         obs = np.zeros(at.dim)
         cav = ep.vehicles[index]
         ego_on = cav.active
@@ -172,13 +171,7 @@ class RouteEnv(PlatoonEnv):
                 obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
             else:  # not inserted yet: at the route's start, standing
                 obs[at.hdv_position(i)] = target
-        leader = sim.vehicle.getLeader(cav.vid, mdp.chi.x) if ego_on else None
-        if leader and leader[0]:
-            obs[at.leader_gap] = leader[1] + self.config.scenario.idm.min_gap
-            obs[at.leader_speed_diff] = sim.vehicle.getSpeed(leader[0]) - obs[at.ego_speed]
-            obs[at.leader_accel_diff] = sim.vehicle.getAcceleration(leader[0]) - sim.vehicle.getAcceleration(cav.vid)
-        else:
-            obs[at.leader_gap], obs[at.leader_speed_diff], obs[at.leader_accel_diff] = mdp.chi.x, mdp.chi.v, mdp.chi.a
+        self._fill_leader(obs, cav.vid, ego_on)
         if nxt is not None and nxt[1] >= 0:
             tls, link = nxt[0], nxt[1]
             schedule = self._link_schedule(tls, link, 0.0)

@@ -6,9 +6,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import shutil
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -91,18 +88,7 @@ def check(scenario: Scenario) -> None:
 def build(scenario: Scenario, cache_dir: Path | None = None) -> RouteFiles:
     cache_dir = Path(cache_dir) if cache_dir is not None else paper.default_cache_dir()
     final = cache_dir / f"route-{scenario_hash(scenario)}"
-    if not (final / "meta.json").exists():
-        cache_dir.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=".build-", dir=cache_dir))
-        try:
-            _generate(scenario, tmp)
-            try:
-                os.rename(tmp, final)
-            except OSError:
-                if not (final / "meta.json").exists():
-                    raise
-        finally:
-            shutil.rmtree(tmp, ignore_errors=True)
+    paper.cached_build(final, lambda out: _generate(scenario, out))
     meta = json.loads((final / "meta.json").read_text())
     local = final / "net.net.xml"
     return RouteFiles(
