@@ -122,6 +122,13 @@ def _check_env_factory(config: config_mod.Config) -> None:
         resolve(config.workers.env)
     except EnvFactoryError as err:
         raise BadInput(str(err)) from None
+    if config.workers.runs_platoon and config.scenario.vehicles.has_combustion:
+        from ars_workers.platoon.scenario import ScenarioError, check_emission_class
+
+        try:
+            check_emission_class(config.scenario)
+        except ScenarioError as err:
+            raise BadInput(str(err)) from None
     if config.workers.runs_platoon and config.scenario.kind == "network":
         # the user's network, route and signals checked here (pure XML), so a bad one is one line, exit 2
         from ars_workers.platoon.scenario import ScenarioError

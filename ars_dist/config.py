@@ -121,13 +121,97 @@ class IDM(_Section):
     speed_dev: float = Field(0.0, ge=0, le=1)
 
 
+Powertrain = Literal["electric", "combustion"]
+# SUMO's emission model families: HBEFA3/4 are built in, PHEMlight(5) read their files from SUMO_HOME/data.
+EMISSION_CLASS = re.compile(r"^(HBEFA3|HBEFA4|PHEMlight|PHEMlight5)/[A-Za-z0-9_.+-]{1,80}$")
+# Lower heating values (MJ/kg; JEC well-to-wheels v5): what a gram of fuel is worth in Wh of energy.
+FUEL_HEATING_VALUE_MJ_PER_KG = {"petrol": 43.2, "diesel": 43.1}
+
+
+class Fleet(_Section):
+    """The powertrain of each vehicle class: the CAVs, the platoon's human cars, the background traffic."""
+
+    cav: Powertrain = "electric"
+    hdv: Powertrain = "electric"
+    background: Powertrain = "electric"
+
+
 class Vehicles(_Section):
-    """Energy model preset (SUMO's `Energy/unknown` with brake recuperation) and vehicle size."""
+    """Energy model preset (SUMO's `Energy/unknown` with brake recuperation) and vehicle size; for
+    combustion cars SUMO's emission model `emission_class` (fuel and CO2 per step)."""
 
     energy_preset: Literal["paper", "sumo-1.28"] = "paper"
     length: float = Field(5.0, gt=0, le=20)
     battery_capacity_wh: float = Field(35000.0, gt=0, le=1e6)
     battery_initial_charge: float = Field(0.5, gt=0, lt=1)
+    # electric | combustion for the whole fleet, or per class: {cav: electric, hdv: combustion, background: …}
+    powertrain: Powertrain | Fleet = "electric"
+    emission_class: str = "HBEFA4/PC_petrol_Euro-6ab"
+    # Wh of fuel energy per gram = heating value (MJ/kg) / 3.6; unset: petrol's or diesel's, by the class name
+    fuel_heating_value_mj_per_kg: float | None = Field(None, gt=0, le=200)
+    # CO2 charged to an electric car per kWh it draws (0: tailpipe CO2, as SUMO reports it)
+    grid_co2_g_per_kwh: float = Field(0.0, ge=0, le=5000)
+
+    @field_validator("powertrain", mode="before")
+    @classmethod
+    def _powertrain(cls, value: Any) -> Any:
+        # one message for both forms (a plain union would report each member's error)
+        if isinstance(value, dict):
+            try:
+                return Fleet.model_validate(value)
+            except ValidationError as err:
+                raise ValueError(_first_error(err)) from None
+        if value not in get_args(Powertrain):
+            raise ValueError(f"must be 'electric', 'combustion' or a mapping of cav/hdv/background to them, "
+                             f"got {value!r}")
+        return value
+
+    @field_validator("emission_class")
+    @classmethod
+    def _emission_class(cls, value: str) -> str:
+        if not EMISSION_CLASS.match(value):
+            raise ValueError(f"must be a SUMO emission class HBEFA3/…, HBEFA4/…, PHEMlight/… or PHEMlight5/… "
+                             f"(e.g. 'HBEFA4/PC_petrol_Euro-6ab'), got {value!r}")
+        return value
+
+    def fleet(self) -> Fleet:
+        pt = self.powertrain
+        return pt if isinstance(pt, Fleet) else Fleet(cav=pt, hdv=pt, background=pt)
+
+    @property
+    def has_combustion(self) -> bool:
+        fleet = self.fleet()
+        return "combustion" in (fleet.cav, fleet.hdv, fleet.background)
+
+    def fuel_wh_per_g(self) -> float:
+        """Wh of chemical energy in one gram of the emission class's fuel."""
+        if self.fuel_heating_value_mj_per_kg is not None:
+            return self.fuel_heating_value_mj_per_kg / 3.6
+        name = self.emission_class.split("/", 1)[1]
+        diesel = "diesel" in name.lower() or re.search(r"(^|_)D(_|$)", name) is not None
+        return FUEL_HEATING_VALUE_MJ_PER_KG["diesel" if diesel else "petrol"] / 3.6
+
+
+class Contexts(_Section):
+    """Scenario parameters drawn per episode from its seed (one policy for many traffic conditions):
+    each a [low, high] range, unset = the scenario's own value. The paper's intersection only."""
+
+    demand_veh_per_hour: tuple[float, float] | None = None  # U(low, high)
+    green: tuple[float, float] | None = None  # U(low, high), rounded to whole seconds (one signal file each)
+    hdvs: tuple[int, int] | None = None  # uniform integer; high ≤ platoon.hdvs, the observation's slots
+
+    @model_validator(mode="after")
+    def _ranges(self) -> Contexts:
+        bounds = {"demand_veh_per_hour": (0.0, 3600.0), "green": (1.0, 600.0), "hdvs": (1, 7)}
+        for key, (floor, ceiling) in bounds.items():
+            rng = getattr(self, key)
+            if rng is not None and not floor <= rng[0] <= rng[1] <= ceiling:
+                raise ValueError(f"{key} must be [low, high] with {floor} ≤ low ≤ high ≤ {ceiling}, got {list(rng)}")
+        return self
+
+    @property
+    def active(self) -> bool:
+        return any(getattr(self, key) is not None for key in type(self).model_fields)
 
 
 class CorridorSignal(_Section):
@@ -184,6 +268,7 @@ class Scenario(_Section):
     additional_files: list[str] = Field(default_factory=list)
     route_files: list[str] = Field(default_factory=list)
     background: list[Flow] = Field(default_factory=list)
+    contexts: Contexts | None = None
 
     @property
     def kind(self) -> str:
@@ -212,6 +297,18 @@ class Scenario(_Section):
         for key in ("green", "yellow"):
             if getattr(self.signal, key) < self.step_length:
                 raise ValueError(f"signal.{key} must be ≥ step_length ({self.step_length} s)")
+        if self.contexts is not None and self.contexts.active:
+            if self.kind != "intersection":
+                raise ValueError("contexts are drawn for the paper's intersection only (not a corridor or network)")
+            hdvs = self.contexts.hdvs
+            if hdvs is not None and self.platoon.pattern is not None:
+                raise ValueError("contexts.hdvs needs the paper's one-CAV platoon (no platoon.pattern)")
+            if hdvs is not None and hdvs[1] > self.platoon.hdvs:
+                raise ValueError(f"contexts.hdvs high {hdvs[1]} exceeds platoon.hdvs {self.platoon.hdvs} "
+                                 "(the observation's slots: set platoon.hdvs to the largest platoon)")
+            green = self.contexts.green
+            if green is not None and round(green[0]) < 1:
+                raise ValueError("contexts.green low must round to at least 1 s")
         speed = self.platoon.depart_speed
         if speed != "max" and speed > self.speed_limit:
             raise ValueError(f"platoon.depart_speed {speed} exceeds speed_limit {self.speed_limit}")
@@ -252,6 +349,9 @@ class Mdp(_Section):
     # none: the paper's policy, ã = θ·(x − μ)/σ. glosa: a residual policy, ã = a_GLOSA + θ·(x − μ)/σ,
     # so θ = 0 drives exactly like the GLOSA baseline and ARS searches around it.
     base_controller: Literal["none", "glosa"] = "none"
+    # The unit of the energy term e_i that ω1 weighs: Wh (battery energy of an electric car, fuel energy
+    # — heating value × fuel — of a combustion car) or grams of CO2 (tailpipe; electric: the grid factor).
+    energy_unit: Literal["wh", "co2_g"] = "wh"
 
 
 class Ars(_Section):

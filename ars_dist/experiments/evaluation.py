@@ -28,10 +28,13 @@ def split_seeds(config: Config, split: str, episodes: int) -> list[int]:
     return list(range(first, first + episodes))
 
 
-METRICS = ("energy_per_vehicle_wh", "delay_per_vehicle_s", "energy_total_wh", "stops_per_vehicle", "return")
+METRICS = ("energy_per_vehicle_wh", "delay_per_vehicle_s", "energy_total_wh", "stops_per_vehicle", "return",
+           "fuel_per_vehicle_g", "co2_per_vehicle_g")
 # The energy of a platoon that never got across is that of a platoon still short of the line, not a saving:
 # these means are over the episodes that ended with the platoon across only.
-CROSSED_ONLY = ("energy_per_vehicle_wh", "energy_total_wh")
+CROSSED_ONLY = ("energy_per_vehicle_wh", "energy_total_wh", "fuel_per_vehicle_g", "co2_per_vehicle_g")
+# What a combustion (or grid-charged) fleet adds to an episode: fuel and CO2 (absent from older files).
+EMISSION_METRICS = ("fuel_per_vehicle_g", "co2_per_vehicle_g")
 # Two-sided 95 % Student-t quantiles for 1…30 degrees of freedom; 1.96 beyond.
 _T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
@@ -45,9 +48,12 @@ def _episode(info: dict[str, Any]) -> dict[str, Any]:
         "delay_per_vehicle_s": info.get("delay_per_vehicle_s"),
         "energy_total_wh": info.get("energy_total_wh"),
         "stops_per_vehicle": info.get("stops_per_vehicle"),
+        "fuel_per_vehicle_g": info.get("fuel_per_vehicle_g"),
+        "co2_per_vehicle_g": info.get("co2_per_vehicle_g"),
         "return": info["total_return"],
         "ended_by": info.get("ended_by"),
-        "vehicles": [{k: v[k] for k in (*VEHICLE_KEYS, "stops") if k in v} for v in info.get("vehicles", [])],
+        "vehicles": [{k: v[k] for k in (*VEHICLE_KEYS, "stops", "powertrain", "fuel_g", "co2_g") if k in v}
+                     for v in info.get("vehicles", [])],
     }
 
 
@@ -165,18 +171,25 @@ def _cut(episodes: list[dict[str, Any]]) -> str:
     return ", ".join(f"{n} {reason}" for reason, n in sorted(reasons.items())) or "0"
 
 
+def has_emissions(results: dict[str, dict[str, Any]]) -> bool:
+    """Whether any controller's episodes burnt fuel or emitted CO2 (a combustion or grid-charged fleet)."""
+    return any(res.get(key) for res in results.values() for key in EMISSION_METRICS)
+
+
 def markdown_table(results: dict[str, dict[str, Any]]) -> str:
     """Table II style: per controller delay and energy per vehicle (mean ± 95 % CI), stops, and the
-    energy saving vs IDM (the paper's "Imp.")."""
+    energy saving vs IDM (the paper's "Imp."); fuel and CO2 per vehicle when the fleet emits any."""
     if all(res.get("energy_per_vehicle_wh") is None and res.get("delay_per_vehicle_s") is None
            for res in results.values()):  # an env without vehicles (a gymnasium task, the toy env): returns only
         return "\n".join(["| controller | return | episodes |", "|---|---:|---:|",
                           *(f"| {name} | {_pm(res, 'return', 1)} | {len(res['episodes'])} |"
                             for name, res in results.items())])
+    emissions = has_emissions(results)
     lines = [
         "| controller | delay per vehicle (s) | energy per vehicle (Wh) | energy saved vs IDM | stops per vehicle "
-        "| platoon energy (Wh) | return | episodes | cut (not across) |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "| platoon energy (Wh) | return | episodes | cut (not across) |"
+        + (" fuel per vehicle (g) | CO2 per vehicle (g) |" if emissions else ""),
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|" + ("---:|---:|" if emissions else ""),
     ]
     for name, res in results.items():
         imp = res.get("improvement_vs_idm_pct", {}).get("energy_per_vehicle_wh")
@@ -189,6 +202,7 @@ def markdown_table(results: dict[str, dict[str, Any]]) -> str:
             f"{'–' if imp is None else f'{imp:.1f}%'} | {_fmt(res.get('stops_per_vehicle'))} | "
             f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {len(res['episodes'])} | "
             f"{_cut(res['episodes'])} |"
+            + (f" {_pm(res, 'fuel_per_vehicle_g')} | {_pm(res, 'co2_per_vehicle_g')} |" if emissions else "")
         )
     if any("†" in line for line in lines[2:]):
         lines.append("")

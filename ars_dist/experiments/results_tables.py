@@ -277,8 +277,56 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
     return "\n".join(lines)
 
 
-KINDS = {"bench": bench_table, "drl_tuning": drl_tuning_table, "bench_growth": bench_growth_table,
-         "eval": eval_table, "per_seed": per_seed_table,
+def _over_seeds(cells: list[dict[str, Any]], controller: str, key: str) -> dict[str, Any]:
+    """Mean ± 95 % CI over training seeds of each cell's mean (a trained controller)."""
+    return evaluation.spread([c[controller].get(key) for c in cells if controller in c])
+
+
+def _stats(res: dict[str, Any] | None, key: str) -> dict[str, Any] | None:
+    """Mean ± 95 % CI over evaluation episodes (a baseline: the same for every training seed)."""
+    return None if res is None else res.get("stats", {}).get(key)
+
+
+def contexts_table(folder: Path) -> str:
+    """One policy trained over drawn contexts (`generalist/`, a sweep with evaluate_in) against a policy
+    trained in each context alone (`specialists/`, a sweep over the same fixed values), IDM and GLOSA:
+    per context energy and delay per vehicle and the return; ARS mean ± 95 % CI over training seeds."""
+    general = _load(folder / "generalist" / "results.json")["cells"]
+    special = _load(folder / "specialists" / "results.json")["cells"]
+    labels = list(general[0].get("evaluated_in", {})) if general else []
+    lines = ["| context | one policy: energy/veh (Wh) | delay/veh (s) | return | per-context policy: energy/veh (Wh) "
+             "| delay/veh (s) | return | IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) "
+             "| GLOSA delay/veh (s) | training seeds |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+
+    def row(label: str, mine: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> str:
+        base = mine[0] if mine else {}
+        cells = [label]
+        for group in (mine, theirs):
+            cells += [_pm(_over_seeds(group, "ars", k), d) if group else "–"
+                      for k, d in (("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2), ("return", 1))]
+        for controller in ("idm", "glosa"):
+            cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
+        cells.append(f"{len(mine)} / {len(theirs) if theirs else '–'}")
+        return "| " + " | ".join(cells) + " |"
+
+    for label in labels:
+        overrides = general[0]["evaluated_in"][label]["overrides"]
+        mine = [c["evaluated_in"][label]["controllers"] for c in general]
+        theirs = [c["controllers"] for c in special
+                  if all(overrides.get(k) == v for k, v in c["values"].items() if k != "seed")]
+        lines.append(row(label, mine, theirs))
+    lines.append(row("drawn (each test seed its own context)", [c["controllers"] for c in general], []))
+    walls = [c["provenance"]["wall_s"] for c in general]
+    special_walls = [c["provenance"]["wall_s"] for c in special]
+    lines += ["", f"Wall time per training seed (training and every evaluation, 2 cores shared by two cells): one "
+              f"policy {sum(walls) / len(walls):.0f} s; the per-context policies {sum(special_walls):.0f} s for all "
+              f"{len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
+    return "\n".join(lines)
+
+
+KINDS = {"contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
+         "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table}
 

@@ -51,6 +51,9 @@ class Sweep:
     controllers: list[str]
     parallel: int
     split: str = "test"  # the seed range the cells are evaluated on: test (results) or validation (tuning)
+    # label → dotted overrides: every cell's policy (and the baselines) also evaluated with them, e.g. one
+    # policy trained over scenario.contexts evaluated in each fixed context
+    evaluate_in: dict[str, dict[str, Any]] | None = None
 
 
 def _cell_id(values: dict[str, Any]) -> str:
@@ -91,6 +94,7 @@ class SweepFile(BaseModel):
         "ars", "idm", "glosa"]
     parallel: int = PydanticField(2, ge=1, le=1000)
     split: Literal["test", "validation"] = "test"
+    evaluate_in: dict[str, dict[str, Any]] = {}
 
     @field_validator("name")
     @classmethod
@@ -131,7 +135,15 @@ def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] |
         except ConfigError as err:
             raise ConfigError(f"{path}: grid cell {values}: {err}") from None
         cells.append(Cell(_cell_id(values), values, config))
-    return Sweep(spec.name or path.stem, base, cells, list(spec.controllers), spec.parallel, spec.split)
+    for label, settings in spec.evaluate_in.items():
+        if not NAME_PATTERN.match(label):
+            raise ConfigError(f"{path}: evaluate_in label {label!r} must be a plain name")
+        try:
+            base.replace(**settings)
+        except ConfigError as err:
+            raise ConfigError(f"{path}: evaluate_in {label}: {err}") from None
+    return Sweep(spec.name or path.stem, base, cells, list(spec.controllers), spec.parallel, spec.split,
+                 dict(spec.evaluate_in) or None)
 
 
 def _baseline_key(config: Config) -> str:
@@ -144,8 +156,30 @@ class SweepStopped(Exception):
     """Raised inside a cell's training when the sweep is interrupted (Ctrl-C)."""
 
 
+def _evaluate(pool: WorkerPool, config: Config, controllers: list[str], seeds: list[int],
+              params: tuple[np.ndarray, np.ndarray, np.ndarray], baselines: dict[str, Any],
+              lock: threading.Lock) -> dict[str, Any]:
+    """ARS with `params` and the baselines (shared by every cell of the same scenario and MDP) on `seeds`."""
+    results = {}
+    if "ars" in controllers:
+        results["ars"] = evaluation.evaluate(pool, ["ars"], seeds, params, config)["ars"]
+    others = [c for c in controllers if c != "ars"]
+    if others:
+        key = _baseline_key(config)
+        with lock:
+            cached = baselines.get(key)
+        if cached is None:
+            cached = evaluation.evaluate(pool, others, seeds, None, config)
+            with lock:
+                baselines[key] = cached
+        results.update(cached)
+    evaluation.improvement(results)
+    return results
+
+
 def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any], lock: threading.Lock,
-             controllers: list[str], stop: threading.Event | None = None, split: str = "test") -> dict[str, Any]:
+             controllers: list[str], stop: threading.Event | None = None, split: str = "test",
+             evaluate_in: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
     cell_dir = out / "cells" / cell.cell_id
     result_path = cell_dir / "result.json"
     if result_path.exists():
@@ -167,22 +201,18 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     state = train(cell.config, pool, run, check)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     mean, std = state.stats.mean_std()
-    results = {}
-    if "ars" in controllers:
-        results["ars"] = evaluation.evaluate(pool, ["ars"], seeds, (state.theta, mean, std), cell.config)["ars"]
-    others = [c for c in controllers if c != "ars"]
-    if others:
-        key = _baseline_key(cell.config)
-        with lock:
-            cached = baselines.get(key)
-        if cached is None:
-            cached = evaluation.evaluate(pool, others, seeds, None, cell.config)
-            with lock:
-                baselines[key] = cached
-        results.update(cached)
-    evaluation.improvement(results)
+    params = (state.theta, mean, std)
+    results = _evaluate(pool, cell.config, controllers, seeds, params, baselines, lock)
+    extra = {}
+    if evaluate_in:  # the same policy and seeds in each named setting (e.g. one fixed context each)
+        extra["evaluated_in"] = {
+            label: {"overrides": overrides,
+                    "controllers": _evaluate(pool, cell.config.replace(**overrides), controllers, seeds, params,
+                                             baselines, lock)}
+            for label, overrides in evaluate_in.items()}
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "split": split, "seeds": seeds, "controllers": results, "learning_curve": run.learning_curve(),
+              "split": split, "seeds": seeds, "controllers": results, **extra,
+              "learning_curve": run.learning_curve(),
               # per cell: a sweep resumed at a later commit keeps what made each cell
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}
@@ -232,8 +262,8 @@ def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     lock = threading.Lock()
     stop = threading.Event()
     executor = ThreadPoolExecutor(max_workers=sweep.parallel)
-    futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop, sweep.split)
-               for cell in sweep.cells]
+    futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop, sweep.split,
+                               sweep.evaluate_in) for cell in sweep.cells]
     try:
         results = [f.result() for f in futures]
     except BaseException:
@@ -276,14 +306,17 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
     for r in results:  # keyed by JSON: grid values may be mappings (e.g. mdp.weights)
         point = _grid_point(r["values"])
         groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(r)
+    metrics = [("energy_per_vehicle_wh", "energy_wh"), ("delay_per_vehicle_s", "delay_s"),
+               ("stops_per_vehicle", "stops"), ("return", "return")]
+    if any(res.get(key) for r in results for res in r["controllers"].values() for key in evaluation.EMISSION_METRICS):
+        metrics += [("fuel_per_vehicle_g", "fuel_g"), ("co2_per_vehicle_g", "co2_g")]  # a combustion fleet
     rows = []
     for point, members in groups.values():
         row: dict[str, Any] = dict(point)
         row["training_seeds"] = len(members)
         for controller in sweep.controllers:
-            for metric, short in (("energy_per_vehicle_wh", "energy_wh"), ("delay_per_vehicle_s", "delay_s"),
-                                  ("stops_per_vehicle", "stops"), ("return", "return")):
-                vals = [m["controllers"][controller][metric] for m in members if controller in m["controllers"]]
+            for metric, short in metrics:
+                vals = [m["controllers"][controller].get(metric) for m in members if controller in m["controllers"]]
                 vals = [v for v in vals if v is not None]
                 row[f"{controller}_{short}"] = float(np.mean(vals)) if vals else None
                 if controller == "ars" and len(vals) > 1:
@@ -355,8 +388,11 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
             lines.append("| " + " | ".join([*map(str, values), str(row["training_seeds"]), *returns]) + " |")
         return "\n".join([*lines, "", f"Mean over training seeds, evaluated on the {sweep.split} seeds."]) + "\n"
     head = axes + ["seeds"]
+    emissions = any(f"{c}_fuel_g" in row for row in rows for c in sweep.controllers)
     for c in sweep.controllers:
         head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]
+        if emissions:
+            head += [f"{c} fuel/veh (g)", f"{c} CO2/veh (g)"]
         if c != "idm" and "idm" in sweep.controllers:
             head += [f"{c} energy saved", f"{c} delay saved"]
     paired = "ars" in sweep.controllers and "glosa" in sweep.controllers
@@ -376,6 +412,8 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
         for c in sweep.controllers:
             cut = row.get(f"{c}_cut_episodes") or 0
             cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s")), str(cut)]
+            if emissions:
+                cells += [fmt(row.get(f"{c}_fuel_g")), fmt(row.get(f"{c}_co2_g"))]
             if c != "idm" and "idm" in sweep.controllers:
                 cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
         if paired:

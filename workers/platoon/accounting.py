@@ -2,6 +2,8 @@
 delay, the per-decision increments) and every reward the MDP pays, read top to bottom in one place.
 Pure Python: the env fills the ledgers from SUMO each step; nothing here calls SUMO.
 
+e_i is in `mdp.energy_unit`: Wh (an electric car's battery energy, a combustion car's fuel energy) or g of CO2.
+
 - `episodic` (ER, the paper's): 0 every decision, R = Σ_i −ω1·e_i − ω2·d_i at the end.
 - `distributed` (DR): the same sum paid as it accrues — per decision Σ_i −ω1·Δe_i − ω2·(Δt_i − Δx_i/V_max);
   at a cut the free-flow time of the distance still to go is credited, so Σ DR = ER exactly.
@@ -27,9 +29,12 @@ class VehicleLedger:
 
     vid: str
     scheduled_depart: float  # t_0 of eq. 15: the platoon's start + i·headway, so insertion waits are delay
+    powertrain: str = "electric"  # or combustion: energy_wh is then the fuel's heating value
     depart: float | None = None  # when SUMO actually inserted it
     cross: float | None = None
     energy_wh: float = 0.0
+    fuel_g: float = 0.0
+    co2_g: float = 0.0
     battery_wh: float | None = None
     cross_signal: str = ""
     stops: int = 0
@@ -38,6 +43,7 @@ class VehicleLedger:
     odometer_at_cross: float = 0.0
     # per decision step, for the distributed rewards
     step_energy_wh: float = 0.0
+    step_co2_g: float = 0.0
     last_pos: float = 0.0
     step_distance: float = 0.0
     step_time: float = 0.0  # time since its scheduled departure spent before the stop line
@@ -51,6 +57,21 @@ class VehicleLedger:
         """Inside its energy window: departed, not yet past the window's end."""
         return self.depart is not None and not self.window_closed
 
+    def meter(self, energy_wh: float, fuel_g: float, co2_g: float) -> None:
+        """Add one SUMO step's energy, fuel and CO2 (to the episode and to this decision step)."""
+        self.energy_wh += energy_wh
+        self.step_energy_wh += energy_wh
+        self.fuel_g += fuel_g
+        self.co2_g += co2_g
+        self.step_co2_g += co2_g
+
+    def energy_term(self, unit: str) -> float:
+        """e_i of eq. 14 in `mdp.energy_unit`: Wh or grams of CO2."""
+        return self.co2_g if unit == "co2_g" else self.energy_wh
+
+    def step_energy_term(self, unit: str) -> float:
+        return self.step_co2_g if unit == "co2_g" else self.step_energy_wh
+
     def count_stop(self, speed: float) -> None:
         if speed < STOP_SPEED and self.moving:
             self.stops += 1
@@ -62,16 +83,18 @@ class VehicleLedger:
 def decision_reward(mdp: Mdp, vehicles: Sequence[VehicleLedger], vmax: float) -> float:
     """What a decision step pays before any end-of-episode term (0 for ER); then starts the next step's
     increments (zeroed after use, not before: what accrued in reset(), the ego's insertion, counts in step one)."""
-    w = mdp.weights
+    w, unit = mdp.weights, mdp.energy_unit
     if mdp.reward == "distributed":
         # Σ over the episode: −ω1·e_i − ω2·(t_f − t_0 − L/V_max), the episodic return, paid as it accrues
-        reward = sum(-w.energy * v.step_energy_wh - w.delay * (v.step_time - v.step_distance / vmax) for v in vehicles)
+        reward = sum(-w.energy * v.step_energy_term(unit) - w.delay * (v.step_time - v.step_distance / vmax)
+                     for v in vehicles)
     elif mdp.reward == "distributed_distance":
-        reward = sum(-w.energy * v.step_energy_wh + w.delay * v.step_distance / vmax for v in vehicles)
+        reward = sum(-w.energy * v.step_energy_term(unit) + w.delay * v.step_distance / vmax for v in vehicles)
     else:
         reward = 0.0
     for veh in vehicles:
         veh.step_energy_wh = 0.0
+        veh.step_co2_g = 0.0
         veh.step_distance = 0.0
         veh.step_time = 0.0
     return reward
@@ -103,9 +126,10 @@ def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_l
         cross = veh.cross if veh.cross is not None else end
         # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
         delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
-        reward += -mdp.weights.energy * veh.energy_wh - mdp.weights.delay * delay
+        reward += -mdp.weights.energy * veh.energy_term(mdp.energy_unit) - mdp.weights.delay * delay
         rows.append({
             "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,
+            "powertrain": veh.powertrain, "fuel_g": veh.fuel_g, "co2_g": veh.co2_g,
             "scheduled_depart_s": veh.scheduled_depart,
             "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
             "cross_signal": veh.cross_signal, "stops": veh.stops,

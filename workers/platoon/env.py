@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from ars_dist.config import Config
-from ars_workers.platoon import accounting, demand, glosa
+from ars_workers.platoon import accounting, contexts, demand, glosa
 from ars_workers.platoon import scenario as scenario_mod
 from ars_workers.platoon.accounting import VehicleLedger
 from ars_workers.platoon.ego_control import ego_acceleration
@@ -117,15 +117,11 @@ class PlatoonEnv:
         self.dt = sc.step_length
         self.substeps = max(1, round(config.mdp.decision_interval / self.dt))
         self.vmax = sc.speed_limit
-        self.n = sc.platoon.hdvs  # cars behind the lead
-        members = sc.platoon.members()
-        self.vehicle_ids = platoon_ids(members)
-        # each CAV (its index in the platoon) and the human cars it observes: those behind it up to the next CAV
-        self.cav_index = [i for i, m in enumerate(members) if m == "C"]
-        self.cav_ids = [self.vehicle_ids[i] for i in self.cav_index]
-        self._groups = [list(range(c + 1, (self.cav_index + [len(members)])[j + 1]))
-                        for j, c in enumerate(self.cav_index)]
-        self.group_size = max(len(g) for g in self._groups)  # the local state's HDV slots (n for the paper)
+        self._set_members(sc.platoon.members())
+        # the local state's HDV slots (n for the paper); with contexts.hdvs, the largest platoon's
+        self.group_size = max(len(g) for g in self._groups)
+        self._scenario = sc  # the episode's scenario: the config's, or its drawn context (contexts.apply)
+        self._context: dict[str, Any] = {}
         self._setup_scenario(cache_dir)
         self.observation_names = self.layout.names()
         self.obs_dim = self.layout.dim
@@ -137,22 +133,37 @@ class PlatoonEnv:
         self._started = False
         self._token = next(_env_tokens)
         self.share_preload = True
-        self._saved_states: dict[tuple[int, float], Path] = {}  # (pre-load seed, t_p) → saved state
-        self._saved_preload: tuple[int, float] | None = None  # the last one saved
+        # (pre-load seed, t_p, the context's values) → saved state
+        self._saved_states: dict[tuple[Any, ...], Path] = {}
+        self._saved_preload: tuple[Any, ...] | None = None  # the last one saved
         self._ep: _Episode | None = None
         self._crossed: set[str] = set()  # CAVs past their (last) stop line: the policy no longer drives them
         self._arrived: set[str] = set()  # CAVs SUMO has taken out of the network
         # A broken file can crash libsumo (and with it this process); SUMO's own binary tries it first.
         scenario_mod.preflight(self.files, self._sumo_args(0))
+        self._fuel_wh_per_g = sc.vehicles.fuel_wh_per_g()
+        self._grid_co2_g_per_wh = sc.vehicles.grid_co2_g_per_kwh / 1000.0
         self._idm = dict(
             accel=sc.idm.accel, decel=sc.idm.decel, tau=sc.idm.tau, min_gap=sc.idm.min_gap, delta=sc.idm.delta
         )
+
+    def _set_members(self, members: tuple[str, ...]) -> None:
+        """The platoon, front to back ('C' or 'H'): its vehicle ids, each CAV (its index in the platoon)
+        and the human cars it observes (those behind it up to the next CAV)."""
+        self.n = len(members) - 1  # cars behind the lead
+        self.vehicle_ids = platoon_ids(members)
+        self.cav_index = [i for i, m in enumerate(members) if m == "C"]
+        self.cav_ids = [self.vehicle_ids[i] for i in self.cav_index]
+        self._groups = [list(range(c + 1, (self.cav_index + [len(members)])[j + 1]))
+                        for j, c in enumerate(self.cav_index)]
 
     # ------------------------------------------------------------------ lifecycle
     def _setup_scenario(self, cache_dir: Path | None) -> None:
         """The scenario's files and the facts read from them: the paper's intersection (a route env
         builds its own)."""
-        self.files = scenario_mod.build(self.config.scenario, cache_dir)
+        self._cache_dir = cache_dir
+        self._files_by_green: dict[float, scenario_mod.ScenarioFiles] = {}
+        self.files = scenario_mod.build(contexts.apply(self.config.scenario, {}), cache_dir)
         self.lane_length = self.files.approach_length  # the distance the platoon's trip is accounted over
         self.layout = ObservationLayout(self.group_size)
         self._ego_link = self.files.ego_link_indices[0]
@@ -204,14 +215,13 @@ class PlatoonEnv:
         self._sim.vehicle.add(a.vid, a.route, typeID="bg", depart=repr(a.depart), departLane="first",
                               departPos="base", departSpeed="max")
 
-    def _preload(self, seed: int, preload_seed: int, preload: float, arrivals: list[demand.Arrival]) -> None:
+    def _preload(self, seed: int, key: tuple[Any, ...], preload: float, arrivals: list[demand.Arrival]) -> None:
         """Background traffic up to t_p. A later episode with the same pre-load (the − rollout of a
         pair; any episode of the same warm slot) restores the state saved by the first instead of
         simulating it again: bit-identical, because the state keeps 17 digits and it is loaded into a
         freshly loaded simulation."""
         sim = self._sim
         self.load_simulation(seed)
-        key = (preload_seed, preload)
         saved = self._saved_states.get(key)
         if self.share_preload and saved is not None:
             sim.simulation.loadState(str(saved))
@@ -242,7 +252,8 @@ class PlatoonEnv:
         if ego_mode not in EGO_MODES:
             raise ValueError(f"ego_mode must be one of {EGO_MODES}, got {ego_mode!r}")
         sim = self._sim
-        sc = self.config.scenario
+        self._enter_context(seed)
+        sc = self._scenario
         # warm pre-load slots are for training episodes only: evaluation never reuses a training pre-load
         warm = self.config.workers.prewarmed_states if self.config.seeds.which(seed) == "train" else 0
         preload_seed = seed if not warm else PREWARM_SEED_BASE + seed % warm
@@ -253,7 +264,8 @@ class PlatoonEnv:
         if warm:  # the pre-load is slot (seed mod P)'s; what arrives after t_p is still this seed's own
             later = self._background(demand.episode_rngs(seed)[1], until, prefix="bgx")
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
-        self._preload(seed, preload_seed, preload, [a for a in arrivals if a.depart <= preload])
+        self._preload(seed, (preload_seed, preload, *self._context.values()), preload,
+                      [a for a in arrivals if a.depart <= preload])
         t0 = sim.simulation.getTime()  # a car added now for this time is inserted by the next step, on time
         # ego-approach arrivals due while the platoon enters queue behind it (platoon integrity)
         arrivals = self._hold_back(arrivals, t0, t0 + (self.n + 1) * sc.platoon.headway)
@@ -270,7 +282,7 @@ class PlatoonEnv:
                 vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
                 departSpeed=depart_speed,
             )
-            vehicles.append(VehicleLedger(vid, depart))
+            vehicles.append(VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype)))
         self._ep = _Episode(
             seed=seed, preload_s=preload, ego_mode=ego_mode, vehicles=vehicles,
             cap_time=t0 + self.config.mdp.horizon, records=[] if self.record_steps else None,
@@ -280,6 +292,23 @@ class PlatoonEnv:
         while self._current().vehicles[0].depart is None and not self._current().ended_by:
             self._sim_step([math.inf] * len(self.cav_ids))
         return self._observe()
+
+    def _enter_context(self, seed: int) -> None:
+        """Draw episode `seed`'s context (scenario.contexts) and set the platoon and signal files to it."""
+        base = self.config.scenario
+        self._context = contexts.draw(seed, base)
+        if not self._context:
+            return
+        self._scenario = contexts.apply(base, self._context)
+        self._set_members(self._scenario.platoon.members())
+        green = self._context.get("green")
+        if green is not None:
+            files = self._files_by_green.get(green)
+            if files is None:  # the net is the same; its signal program differs: built and checked once
+                files = scenario_mod.build(contexts.apply(base, {"green": green}), self._cache_dir)
+                scenario_mod.preflight(files, files.sumo_args())
+                self._files_by_green[green] = files
+            self.files = files
 
     @property
     def _ego_crossed(self) -> bool:
@@ -291,7 +320,7 @@ class PlatoonEnv:
 
     def _background(self, rng: np.random.Generator, until: float, prefix: str = "bg") -> list[demand.Arrival]:
         """The episode's background arrivals up to `until`."""
-        return demand.background(rng, self.config.scenario, until=until, prefix=prefix)
+        return demand.background(rng, self._scenario, until=until, prefix=prefix)
 
     def _hold_back(self, arrivals: list[demand.Arrival], start: float, end: float) -> list[demand.Arrival]:
         """Arrivals on the platoon's entry edge while it enters queue behind it (see demand.hold_back)."""
@@ -358,7 +387,7 @@ class PlatoonEnv:
         sim = self._sim
         if vid in self._crossed or not self._vehicle(vid).active:
             return math.inf
-        sig = self.config.scenario.signal
+        sig = self._scenario.signal
         d = self.lane_length - sim.vehicle.getLanePosition(vid)
         until = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - sim.simulation.getTime()
         v_adv = glosa.advisory_speed(
@@ -475,6 +504,8 @@ class PlatoonEnv:
                     # distance counts from the lane start (its front is inserted `length` in): Σ Δx = L
                     veh.last_pos = self._start_distance(vid)
                     veh.step_distance += veh.last_pos
+                    if veh.powertrain != "electric":  # SUMO's emission output counts the insertion step
+                        self._meter(veh)
         if record is not None and ep.records is not None and not self._ego_arrived:
             record.update(t=now, v_applied=sim.vehicle.getSpeed(EGO_ID), a_applied=sim.vehicle.getAcceleration(EGO_ID))
             ep.records.append(record)
@@ -499,17 +530,13 @@ class PlatoonEnv:
                 if veh.vid in arrived:
                     veh.window_closed = True
                     continue
-                energy = sim.vehicle.getElectricityConsumption(veh.vid) * self.dt
-                veh.energy_wh += energy
-                veh.step_energy_wh += energy
+                self._meter(veh)
                 if sim.vehicle.getDistance(veh.vid) - veh.odometer_at_cross >= window:
                     self._close_window(veh)
                 continue
             if not veh.active:
                 continue
-            energy = sim.vehicle.getElectricityConsumption(veh.vid) * self.dt
-            veh.energy_wh += energy
-            veh.step_energy_wh += energy
+            self._meter(veh)
             if sim.vehicle.getAcceleration(veh.vid) < -decel_limit - 1e-6:
                 ep.emergency_brakes += 1
             veh.count_stop(sim.vehicle.getSpeed(veh.vid))
@@ -521,6 +548,17 @@ class PlatoonEnv:
                     self._close_window(veh)
                 if veh.vid in self.cav_ids:
                     self._crossed.add(veh.vid)
+
+    def _meter(self, veh: VehicleLedger) -> None:
+        """Add this SUMO step's energy of `veh`: an electric car's from SUMO's energy model (Wh/s), a
+        combustion car's fuel and CO2 from its emission model (mg/s), the fuel valued at its heating value."""
+        sim, dt = self._sim, self.dt
+        if veh.powertrain == "electric":
+            energy = sim.vehicle.getElectricityConsumption(veh.vid) * dt
+            veh.meter(energy, 0.0, energy * self._grid_co2_g_per_wh)
+        else:
+            fuel = sim.vehicle.getFuelConsumption(veh.vid) * dt / 1000.0
+            veh.meter(fuel * self._fuel_wh_per_g, fuel, sim.vehicle.getCO2Emission(veh.vid) * dt / 1000.0)
 
     def _advance(self, veh: VehicleLedger, now: float) -> bool:
         """Credit the distance `veh` drove this step; True when it has just crossed the stop line (the
@@ -540,12 +578,15 @@ class PlatoonEnv:
         return float(self._sim.vehicle.getLanePosition(vid))
 
     def _close_window(self, veh: VehicleLedger) -> None:
-        """End of the energy window: read SUMO's battery device there (the accounting check)."""
+        """End of the energy window: read SUMO's battery device there (the accounting check of an
+        electric car)."""
         sim = self._sim
+        veh.window_closed = True
+        if veh.powertrain != "electric":
+            return
         consumed = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyConsumed"))
         regenerated = float(sim.vehicle.getParameter(veh.vid, "device.battery.totalEnergyRegenerated"))
         veh.battery_wh = consumed - regenerated
-        veh.window_closed = True
 
     def _check_faults(self) -> None:
         sim = self._sim
@@ -617,6 +658,8 @@ class PlatoonEnv:
             "vehicles": rows,
             "energy_total_wh": sum(r["energy_wh"] for r in rows),
             "energy_per_vehicle_wh": sum(r["energy_wh"] for r in rows) / count,
+            "fuel_per_vehicle_g": sum(r["fuel_g"] for r in rows) / count,
+            "co2_per_vehicle_g": sum(r["co2_g"] for r in rows) / count,
             "delay_per_vehicle_s": sum(r["delay_s"] for r in rows) / count,
             "stops_per_vehicle": sum(r["stops"] for r in rows) / count,
             "sumo_overrides": ep.overrides,
@@ -628,6 +671,8 @@ class PlatoonEnv:
         }
         if len(self.cav_ids) > 1:
             info["cavs"] = list(self.cav_ids)
+        if self._context:
+            info["context"] = dict(self._context)
         if ep.records is not None:
             info["records"] = ep.records
         return reward, info

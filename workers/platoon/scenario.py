@@ -235,9 +235,19 @@ def _write_tls(scenario: Scenario, links: dict[int, tuple[str, str]], path: Path
     _write_xml(root, path)
 
 
+# The fleet class (scenario.vehicles.powertrain) of each vehicle type.
+VTYPE_CLASS = {"bg": "background", "hdv": "hdv", "cav": "cav", "cav_idm": "cav"}
+
+
+def powertrain(scenario: Scenario, vtype_id: str) -> str:
+    """electric or combustion: the powertrain of vehicle type `vtype_id`."""
+    return str(getattr(scenario.vehicles.fleet(), VTYPE_CLASS[vtype_id]))
+
+
 def _vtype(scenario: Scenario, vtype_id: str, color: str, controlled: bool) -> ET.Element:
     idm = scenario.idm
     energy = ENERGY_PRESETS[scenario.vehicles.energy_preset]
+    electric = powertrain(scenario, vtype_id) == "electric"
     attrs = {
         "id": vtype_id,
         "vClass": "passenger",
@@ -246,10 +256,11 @@ def _vtype(scenario: Scenario, vtype_id: str, color: str, controlled: bool) -> E
         "maxSpeed": _fmt(scenario.speed_limit),
         "speedFactor": "1",
         "speedDev": _fmt(0.0 if controlled else idm.speed_dev),
-        "emissionClass": "Energy/unknown",
-        "mass": _fmt(energy["mass"]),
+        "emissionClass": "Energy/unknown" if electric else scenario.vehicles.emission_class,
         "color": color,
     }
+    if electric:  # a combustion car keeps its emission class's own mass
+        attrs["mass"] = _fmt(energy["mass"])
     if controlled:
         # The ego is driven by setSpeed; Krauss' safe speed (sigma 0) is only the last guard, and its
         # decel bounds what the policy may command (a_min).
@@ -263,6 +274,8 @@ def _vtype(scenario: Scenario, vtype_id: str, color: str, controlled: bool) -> E
             emergencyDecel=_fmt(idm.emergency_decel), tau=_fmt(idm.tau), delta=_fmt(idm.delta),
         )
     vt = ET.Element("vType", attrs)
+    if not electric:  # SUMO's emission model gives fuel and CO2 per step; no battery
+        return vt
     params = {k: v for k, v in energy.items() if k != "mass"}
     battery = scenario.vehicles
     params["device.battery.capacity"] = battery.battery_capacity_wh
@@ -315,3 +328,21 @@ def preflight(files: ScenarioFiles, sumo_args: list[str]) -> None:
     if not said and proc.returncode < 0:
         said = f"sumo crashed (signal {-proc.returncode}) while loading"
     raise ScenarioError(f"SUMO failed to start on {files.directory}: {said or 'exit code ' + str(proc.returncode)}")
+
+
+def check_emission_class(scenario: Scenario) -> None:
+    """Load a vehicle type of `scenario.vehicles.emission_class` in SUMO's binary (on the paper's cached
+    network), so an unknown class is one ScenarioError naming it before any worker starts."""
+    name = scenario.vehicles.emission_class
+    files = build(Scenario())
+    with tempfile.TemporaryDirectory() as tmp:
+        routes = ET.Element("routes")
+        ET.SubElement(routes, "vType", id="check", emissionClass=name)
+        path = Path(tmp) / "vtype.rou.xml"
+        _write_xml(routes, path)
+        cmd = [str(binary("sumo")), "-n", str(files.net), "-r", str(path), "--end", "1", "--no-step-log", "true"]
+        env = dict(os.environ, SUMO_HOME=str(binary("sumo").parents[1]))
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, timeout=120)
+    if proc.returncode != 0:
+        said = first_error(proc.stderr + proc.stdout) or f"exit code {proc.returncode}"
+        raise ScenarioError(f"scenario.vehicles.emission_class {name!r} is not one SUMO {SUMO_VERSION} knows: {said}")

@@ -1,0 +1,121 @@
+"""Combustion and mixed fleets on real SUMO: fuel and CO2 from SUMO's emission model, the energy term's
+unit, and the tables that show them."""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import pytest
+
+from ars_dist.config import Config
+from ars_dist.experiments import evaluation
+from ars_workers.platoon.env import PlatoonEnv
+from tests.helpers import CONFIGS, run_cli
+
+COMBUSTION = {"scenario.vehicles.powertrain": "combustion"}
+MIXED = {"scenario.vehicles.powertrain": {"cav": "electric", "hdv": "combustion", "background": "combustion"}}
+
+
+class EmissionLoggedEnv(PlatoonEnv):
+    """The env with SUMO's own per-step emission output switched on for the platoon's cars."""
+
+    def __init__(self, config: Config, emission_file: Path):
+        self.emission_file = emission_file  # the pre-flight in __init__ already asks for the arguments
+        super().__init__(config)
+
+    def _sumo_args(self, seed: int) -> list[str]:
+        return super()._sumo_args(seed) + [
+            "--emission-output", str(self.emission_file), "--emission-output.precision", "12",
+            "--device.emissions.explicit", ",".join(self.vehicle_ids)]
+
+
+def _episode(env: PlatoonEnv, seed: int, mode: str = "idm") -> tuple[float, dict]:
+    env.reset(seed, ego_mode=mode)
+    done, total = False, 0.0
+    while not done:
+        _obs, reward, done, info = env.step(math.inf)
+        total += reward
+    return total, info
+
+
+def test_combustion_fuel_and_co2_equal_sumos_emission_output(tmp_path: Path) -> None:
+    config = Config().replace(**COMBUSTION)
+    env = EmissionLoggedEnv(config, tmp_path / "emissions.xml")
+    env.share_preload = False
+    try:
+        _total, info = _episode(env, 7)
+    finally:
+        env.close()  # SUMO writes the output out on close
+    steps: dict[str, list[tuple[float, float, float]]] = {}
+    for step in ET.parse(env.emission_file).getroot():
+        for veh in step:
+            steps.setdefault(veh.get("id"), []).append(
+                (float(step.get("time")), float(veh.get("fuel")), float(veh.get("CO2"))))
+    dt = config.scenario.step_length
+    assert [v["id"] for v in info["vehicles"]] == ["cav", "hdv1", "hdv2", "hdv3"]
+    for v in info["vehicles"]:
+        # the trip the ledger meters: from the insertion step to the step that crossed the stop line
+        trip = [s for s in steps[v["id"]] if v["depart_s"] - 1e-6 <= s[0] <= v["cross_s"] - dt + 1e-6]
+        assert len(trip) > 300
+        assert v["powertrain"] == "combustion" and v["battery_wh"] is None
+        assert v["fuel_g"] == pytest.approx(sum(s[1] for s in trip) * dt / 1000, rel=1e-6)
+        assert v["co2_g"] == pytest.approx(sum(s[2] for s in trip) * dt / 1000, rel=1e-6)
+        # the energy term: the fuel's heating value (petrol 43.2 MJ/kg = 12 Wh/g)
+        assert v["energy_wh"] == pytest.approx(v["fuel_g"] * 12.0, rel=1e-12)
+        assert 30 < v["fuel_g"] < 80 and 2.9 < v["co2_g"] / v["fuel_g"] < 3.3  # petrol: ≈ 3.1 g CO2 per g
+    assert info["fuel_per_vehicle_g"] == pytest.approx(sum(v["fuel_g"] for v in info["vehicles"]) / 4)
+
+
+def test_a_mixed_fleet_meters_each_car_by_its_powertrain_and_co2_can_be_the_energy_term() -> None:
+    env = PlatoonEnv(Config().replace(**MIXED))
+    try:
+        ev_return, info = _episode(env, 8)
+        cav, *hdvs = info["vehicles"]
+        assert cav["powertrain"] == "electric" and cav["fuel_g"] == 0.0 and cav["co2_g"] == 0.0
+        assert cav["energy_wh"] == pytest.approx(cav["battery_wh"], rel=1e-6)  # SUMO's battery device
+        assert all(h["powertrain"] == "combustion" and h["battery_wh"] is None and h["fuel_g"] > 20 for h in hdvs)
+    finally:
+        env.close()
+    w = Config().mdp.weights
+    assert ev_return == pytest.approx(-sum(w.energy * v["energy_wh"] + w.delay * v["delay_s"]
+                                           for v in info["vehicles"]))
+    # the same trip with grams of CO2 as e_i (and a grid factor for the electric car): only ω1's unit changes
+    config = Config().replace(**MIXED, **{"mdp.energy_unit": "co2_g", "scenario.vehicles.grid_co2_g_per_kwh": 400.0})
+    env = PlatoonEnv(config)
+    try:
+        co2_return, again = _episode(env, 8)
+    finally:
+        env.close()
+    assert [v["delay_s"] for v in again["vehicles"]] == [v["delay_s"] for v in info["vehicles"]]
+    assert again["vehicles"][0]["co2_g"] == pytest.approx(0.4 * cav["energy_wh"], rel=1e-9)
+    assert co2_return == pytest.approx(-sum(w.energy * v["co2_g"] + w.delay * v["delay_s"] for v in again["vehicles"]))
+    assert co2_return != pytest.approx(ev_return)
+
+
+def test_the_eval_table_shows_fuel_and_co2_only_for_a_fleet_that_emits() -> None:
+    def result(fuel: float, co2: float) -> dict:
+        ep = {"seed": 1, "energy_per_vehicle_wh": 500.0, "delay_per_vehicle_s": 30.0, "energy_total_wh": 2000.0,
+              "stops_per_vehicle": 1.0, "return": -3030.0, "ended_by": "crossed", "fuel_per_vehicle_g": fuel,
+              "co2_per_vehicle_g": co2}
+        return {"idm": evaluation.summarise([ep])}
+
+    assert "fuel per vehicle (g)" not in evaluation.markdown_table(result(0.0, 0.0))
+    table = evaluation.markdown_table(result(41.5, 128.25)).splitlines()
+    assert table[0].endswith("| fuel per vehicle (g) | CO2 per vehicle (g) |")
+    assert table[2].endswith("| 41.50 | 128.25 |")
+
+
+def test_an_unknown_emission_class_is_refused_before_any_worker_starts(tmp_path: Path) -> None:
+    proc = run_cli("train", str(CONFIGS / "quickstart.yaml"), "--set", "scenario.vehicles.powertrain=combustion",
+                   "--set", "scenario.vehicles.emission_class=HBEFA4/PC_nope", "--out", str(tmp_path / "run"))
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.strip() == ("error: scenario.vehicles.emission_class 'HBEFA4/PC_nope' is not one SUMO 1.28.0 "
+                                   "knows: Error: emissionClass with name 'HBEFA4/PC_nope' doesn't exist.")
+    assert not (tmp_path / "run").exists()
+    proc = run_cli("train", str(CONFIGS / "quickstart.yaml"), "--set", "scenario.vehicles.powertrain=diesel",
+                   "--out", str(tmp_path / "run"))
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == ("error: scenario.vehicles.powertrain: must be 'electric', 'combustion' or a "
+                                   "mapping of cav/hdv/background to them, got 'diesel'")
