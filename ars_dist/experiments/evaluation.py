@@ -86,8 +86,8 @@ def summarise(episodes: list[dict[str, Any]]) -> dict[str, Any]:
     stats: dict[str, Any] = {}
     for key in METRICS:
         members = across if key in CROSSED_ONLY else episodes
-        out[key] = _mean([e[key] for e in members])
-        stats[key] = spread([e[key] for e in members])
+        out[key] = _mean([e.get(key) for e in members])  # .get: fuel and CO2 are absent from older files
+        stats[key] = spread([e.get(key) for e in members])
     out["stats"] = stats
     out["cut_episodes"] = len(episodes) - len(across)
     out["episodes"] = episodes
