@@ -202,8 +202,19 @@ def test_the_paper_pattern_keeps_its_theta_and_two_cavs_train(ray_local, tmp_pat
         # the quickstart's 3-iteration θ without a pattern (README "Determinism"; 1 and 2 workers)
         assert theta_sha256(state.theta) == "8d493075fddeace00b1d65212a4323ceb7fa90653600980f563d50b52a0b5988"
         shared = train(two, pool, RunDir.create(tmp_path / "two", two))
+        # the two-CAV platoon evaluated as a sweep does: the policy and the baselines driving every CAV
+        from ars_dist.experiments import evaluation
+
+        mean, std = shared.stats.mean_std()
+        results = evaluation.evaluate(pool, ["ars", "idm", "glosa"], [200_000, 200_001],
+                                      (shared.theta, mean, std), two)
     finally:
         pool.shutdown()
+    for controller in ("ars", "idm", "glosa"):
+        episodes = results[controller]["episodes"]
+        assert [e["seed"] for e in episodes] == [200_000, 200_001]
+        assert [len(e["vehicles"]) for e in episodes] == [4, 4]
+    assert [e["ended_by"] for e in results["idm"]["episodes"] + results["glosa"]["episodes"]] == ["crossed"] * 4
     assert shared.theta.shape == (2 + 2 * 1 + 4 + 8,) and np.any(shared.theta != 0)
     # both CAVs' states feed the statistics: two rows per decision
     def decisions(run: str) -> int:

@@ -104,7 +104,8 @@ class RolloutWorker:
         elif controller in BASELINES:
             if not isinstance(env, PlatoonEnv):
                 raise ValueError(f"controller '{controller}' needs the platoon env")
-            rollout = run_rollout(env, task.seed, lambda _obs: 0.0, ego_mode=controller)
+            # the env drives every CAV itself; the action it ignores is one per CAV (one state row each)
+            rollout = run_rollout(env, task.seed, lambda obs: np.zeros(np.shape(obs)[:-1]), ego_mode=controller)
         else:
             raise ValueError(f"unknown controller '{controller}' (choose from {', '.join(CONTROLLERS)})")
         info = dict(rollout.info)
