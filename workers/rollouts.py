@@ -21,7 +21,8 @@ class Rollout:
     info: dict[str, Any]
 
 
-def run_rollout(env: Env, seed: int, act: Callable[[np.ndarray], float], ego_mode: str | None = None) -> Rollout:
+def run_rollout(env: Env, seed: int, act: Callable[[np.ndarray], float | np.ndarray],
+                ego_mode: str | None = None) -> Rollout:
     """One episode of `act` on `env`; `ego_mode` (platoon env only) lets the env drive the ego itself."""
     obs = env.reset(seed) if ego_mode is None else env.reset(seed, ego_mode=ego_mode)  # type: ignore[call-arg]
     visited = [obs]
