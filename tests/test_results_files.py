@@ -89,8 +89,11 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
     assert {c["cell"] for c in results["cells"]} == set(prov["config_sha256"])
     for cell in results["cells"]:
         config = yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text())
-        from_dict(config)  # still a valid config for today's code
-        assert _sha(config) == cell["config_sha256"] == prov["config_sha256"][cell["cell"]]
+        resolved = from_dict(config)  # still a valid config for today's code
+        assert _sha(config) == cell["config_sha256"]
+        # the sweep's own list: the config as stored, or as the code that resumed the sweep resolved it
+        # (a cell finished before a config key was added keeps its file; the resumed sweep adds the default)
+        assert prov["config_sha256"][cell["cell"]] in (cell["config_sha256"], resolved.sha256())
     for cell_id, made in prov.get("cells", {}).items():  # sweeps since cells kept their own provenance
         assert made["commit"] is None or _commit_exists(made["commit"]), cell_id
 
