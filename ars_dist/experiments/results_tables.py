@@ -319,9 +319,10 @@ def contexts_table(folder: Path) -> str:
     lines.append(row("drawn (each test seed its own context)", [c["controllers"] for c in general], []))
     walls = [c["provenance"]["wall_s"] for c in general]
     special_walls = [c["provenance"]["wall_s"] for c in special]
-    lines += ["", f"Wall time per training seed (training and every evaluation, 2 cores shared by two cells): one "
-              f"policy {sum(walls) / len(walls):.0f} s; the per-context policies {sum(special_walls):.0f} s for all "
-              f"{len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
+    lines += ["", f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
+              f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
+              f"(its evaluations in every context included); the per-context policies {sum(special_walls):.0f} s "
+              f"for all {len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
     return "\n".join(lines)
 
 
