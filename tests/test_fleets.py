@@ -11,6 +11,7 @@ import pytest
 
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
+from ars_workers.platoon import scenario
 from ars_workers.platoon.env import PlatoonEnv
 from tests.helpers import CONFIGS, run_cli
 
@@ -55,17 +56,77 @@ def test_combustion_fuel_and_co2_equal_sumos_emission_output(tmp_path: Path) -> 
                 (float(step.get("time")), float(veh.get("fuel")), float(veh.get("CO2"))))
     dt = config.scenario.step_length
     assert [v["id"] for v in info["vehicles"]] == ["cav", "hdv1", "hdv2", "hdv3"]
+    # the CAV is inserted on time, the human cars behind it a few tenths of a second late (measured)
+    assert [round(v["depart_s"] - v["scheduled_depart_s"], 6) for v in info["vehicles"]] == [0.0, 0.2, 0.6, 1.0]
     for v in info["vehicles"]:
         # the trip the ledger meters: from the insertion step to the step that crossed the stop line
         trip = [s for s in steps[v["id"]] if v["depart_s"] - 1e-6 <= s[0] <= v["cross_s"] - dt + 1e-6]
         assert len(trip) > 300
         assert v["powertrain"] == "combustion" and v["battery_wh"] is None
-        assert v["fuel_g"] == pytest.approx(sum(s[1] for s in trip) * dt / 1000, rel=1e-6)
-        assert v["co2_g"] == pytest.approx(sum(s[2] for s in trip) * dt / 1000, rel=1e-6)
+        # plus, before its insertion, SUMO's idle rate for every second it waited upstream
+        waited = v["depart_s"] - v["scheduled_depart_s"]
+        assert v["queued_fuel_g"] == pytest.approx(IDLE_FUEL_G_PER_S * waited, rel=1e-9, abs=1e-12)
+        queued_co2 = IDLE_CO2_G_PER_S * waited
+        assert v["fuel_g"] - v["queued_fuel_g"] == pytest.approx(sum(s[1] for s in trip) * dt / 1000, rel=1e-6)
+        assert v["co2_g"] - queued_co2 == pytest.approx(sum(s[2] for s in trip) * dt / 1000, rel=1e-6)
         # the energy term: the fuel's heating value (petrol 43.2 MJ/kg = 12 Wh/g)
         assert v["energy_wh"] == pytest.approx(v["fuel_g"] * 12.0, rel=1e-12)
         assert 30 < v["fuel_g"] < 80 and 2.9 < v["co2_g"] / v["fuel_g"] < 3.3  # petrol: ≈ 3.1 g CO2 per g
     assert info["fuel_per_vehicle_g"] == pytest.approx(sum(v["fuel_g"] for v in info["vehicles"]) / 4)
+
+
+# SUMO 1.28's HBEFA4/PC_petrol_Euro-6ab at rest (emissionsMap at v = 0, a = 0), in g/s
+IDLE_FUEL_G_PER_S, IDLE_CO2_G_PER_S = 0.4588, 1.415
+
+
+def test_the_idle_rate_is_sumos_own_for_a_standing_car() -> None:
+    config = Config().replace(**COMBUSTION)
+    assert scenario.idle_emission(config.scenario, "hdv") == pytest.approx((IDLE_FUEL_G_PER_S, IDLE_CO2_G_PER_S),
+                                                                           rel=1e-12)
+    env = PlatoonEnv(config)
+    sim, standing = env.simulation, []
+    try:
+        env.reset(7, ego_mode="idm")
+        done = False
+        while not done and len(standing) < 3:
+            _obs, _reward, done, _info = env.step(math.inf)
+            standing += [(sim.vehicle.getFuelConsumption(vid) / 1000, sim.vehicle.getCO2Emission(vid) / 1000)
+                         for vid in sim.vehicle.getIDList()
+                         if vid in env.vehicle_ids and sim.vehicle.getSpeed(vid) == 0.0
+                         and sim.vehicle.getAcceleration(vid) == 0.0]
+    finally:
+        env.close()
+    assert len(standing) >= 3  # the platoon queues at the red light of seed 7
+    for fuel, co2 in standing:
+        assert (fuel, co2) == pytest.approx((IDLE_FUEL_G_PER_S, IDLE_CO2_G_PER_S), rel=1e-9)
+
+
+def test_petrol_cars_held_upstream_burn_their_idle_fuel_so_holding_them_back_does_not_pay() -> None:
+    """The hole a mixed fleet's ARS found: an electric CAV that never leaves the entrance kept the petrol
+    cars out of the network, where they burned nothing. Each now idles upstream from its scheduled departure."""
+    env = PlatoonEnv(Config().replace(**MIXED))
+    try:
+        crossing, _ = _episode(env, 8)
+        env.reset(8, ego_mode="policy")
+        done = False
+        while not done:
+            _obs, held, done, info = env.step(-3.0)  # the lead brakes as hard as it may, every decision
+    finally:
+        env.close()
+    assert info["ended_by"] == "horizon"
+    cav, *hdvs = info["vehicles"]
+    assert cav["queued_fuel_g"] == 0.0  # electric: nothing charged while waiting
+    for h in hdvs:
+        assert h["depart_s"] is None and not h["crossed"]
+        waited = h["cross_s"] - h["scheduled_depart_s"]  # the whole episode since its scheduled departure
+        assert waited > 590
+        assert h["fuel_g"] == h["queued_fuel_g"] == pytest.approx(IDLE_FUEL_G_PER_S * waited, rel=1e-9)
+        assert h["energy_wh"] == pytest.approx(12.0 * h["fuel_g"], rel=1e-12)
+    # ER's return: ω1 × each petrol car's idle energy (598 s × 5.5 Wh/s ≈ 3.3 kWh, × 6 ≈ 19.7 k each) and
+    # the delay terms — far below the return of crossing (measured: −62.6 k against −11.1 k)
+    w = Config().mdp.weights
+    assert held == pytest.approx(-sum(w.energy * v["energy_wh"] + w.delay * v["delay_s"] for v in info["vehicles"]))
+    assert held < crossing - 45_000
 
 
 def test_a_mixed_fleet_meters_each_car_by_its_powertrain_and_co2_can_be_the_energy_term() -> None:

@@ -35,6 +35,10 @@ class VehicleLedger:
     energy_wh: float = 0.0
     fuel_g: float = 0.0
     co2_g: float = 0.0
+    # a combustion car idles while it waits upstream to be inserted: SUMO's idle rate (g/s), and what it burned
+    idle_fuel_g_per_s: float = 0.0
+    idle_co2_g_per_s: float = 0.0
+    queued_fuel_g: float = 0.0
     battery_wh: float | None = None
     cross_signal: str = ""
     stops: int = 0
@@ -64,6 +68,12 @@ class VehicleLedger:
         self.fuel_g += fuel_g
         self.co2_g += co2_g
         self.step_co2_g += co2_g
+
+    def meter_queue(self, seconds: float, fuel_wh_per_g: float) -> None:
+        """Add `seconds` of idling before its insertion (a car SUMO has not inserted yet burns no fuel there)."""
+        fuel = self.idle_fuel_g_per_s * seconds
+        self.meter(fuel * fuel_wh_per_g, fuel, self.idle_co2_g_per_s * seconds)
+        self.queued_fuel_g += fuel
 
     def energy_term(self, unit: str) -> float:
         """e_i of eq. 14 in `mdp.energy_unit`: Wh or grams of CO2."""
@@ -130,6 +140,7 @@ def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_l
         rows.append({
             "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,
             "powertrain": veh.powertrain, "fuel_g": veh.fuel_g, "co2_g": veh.co2_g,
+            "queued_fuel_g": veh.queued_fuel_g,
             "scheduled_depart_s": veh.scheduled_depart,
             "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
             "cross_signal": veh.cross_signal, "stops": veh.stops,

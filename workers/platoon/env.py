@@ -282,7 +282,10 @@ class PlatoonEnv:
                 vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
                 departSpeed=depart_speed,
             )
-            vehicles.append(VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype)))
+            ledger = VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype))
+            if ledger.powertrain == "combustion":
+                ledger.idle_fuel_g_per_s, ledger.idle_co2_g_per_s = scenario_mod.idle_emission(sc, vtype)
+            vehicles.append(ledger)
         self._ep = _Episode(
             seed=seed, preload_s=preload, ego_mode=ego_mode, vehicles=vehicles,
             cap_time=t0 + self.config.mdp.horizon, records=[] if self.record_steps else None,
@@ -494,10 +497,11 @@ class PlatoonEnv:
         for index, vid in zip(self.cav_index, self.cav_ids, strict=True):
             if ep.vehicles[index].depart is not None and vid in arrived_now:
                 self._arrived.add(vid)
-        self._account(now, link_state)
+        departed_now = sim.simulation.getDepartedIDList()
+        self._account(now, link_state, set(departed_now))
         # Registered after accounting: like SUMO's battery device, energy counts from the step after
         # insertion (the insertion step's value is a nominal one at the depart speed).
-        for vid in sim.simulation.getDepartedIDList():
+        for vid in departed_now:
             for veh in ep.vehicles:
                 if veh.vid == vid:
                     veh.depart = sim.vehicle.getDeparture(vid)
@@ -516,8 +520,9 @@ class PlatoonEnv:
             elif now >= ep.cap_time - 1e-9:
                 ep.ended_by = "horizon"
 
-    def _account(self, now: float, link_state: str) -> None:
-        """Integrate each active platoon vehicle's energy (Wh/s × Δt) and detect stop-line crossings."""
+    def _account(self, now: float, link_state: str, departed_now: set[str]) -> None:
+        """Integrate each active platoon vehicle's energy (Wh/s × Δt) and detect stop-line crossings;
+        `departed_now`: the cars SUMO inserted in this step (their wait ended with it)."""
         sim = self._sim
         ep = self._current()
         decel_limit = self.config.scenario.idm.decel
@@ -526,6 +531,8 @@ class PlatoonEnv:
         for veh in ep.vehicles:
             if veh.cross is None and now > veh.scheduled_depart:
                 veh.step_time += min(self.dt, now - veh.scheduled_depart)
+                if veh.depart is None and veh.vid not in departed_now:  # waiting upstream: a combustion car idles
+                    veh.meter_queue(min(self.dt, now - veh.scheduled_depart), self._fuel_wh_per_g)
             if veh.cross is not None and veh.metered:  # past the line, still inside the energy window
                 if veh.vid in arrived:
                     veh.window_closed = True

@@ -244,6 +244,38 @@ def powertrain(scenario: Scenario, vtype_id: str) -> str:
     return str(getattr(scenario.vehicles.fleet(), VTYPE_CLASS[vtype_id]))
 
 
+_IDLE_EMISSION: dict[bytes, tuple[float, float]] = {}
+
+
+def idle_emission(scenario: Scenario, vtype_id: str) -> tuple[float, float]:
+    """Fuel and CO2 (g/s) of a combustion car of type `vtype_id` standing with its engine on, from SUMO's
+    own emission model (its `emissionsMap` tool at v = 0, a = 0, level road), cached per vehicle type.
+    What a car burns idling upstream while it waits to be inserted (SUMO does not simulate that queue)."""
+    vtype = _vtype(scenario, vtype_id, "0,0,0", controlled=vtype_id == "cav")
+    key = ET.tostring(vtype)
+    if key not in _IDLE_EMISSION:
+        with tempfile.TemporaryDirectory() as tmp:
+            types = Path(tmp) / "vtype.add.xml"
+            root = ET.Element("additional")
+            root.append(vtype)
+            _write_xml(root, types)
+            out = Path(tmp) / "idle.txt"  # the map of one point: speed, acceleration and slope all 0
+            at_rest = [f"--{q}-{bound}" for q in ("v", "a", "s") for bound in ("min=0", "max=0", "step=1")]
+            cmd = [str(binary("emissionsMap")), "--additional-files", str(types), "--vtype", vtype_id,
+                   "--emission-class", vtype.get("emissionClass", ""), *at_rest,
+                   "--precision", "10", "-o", str(out)]
+            env = dict(os.environ, SUMO_HOME=str(binary("sumo").parents[1]))
+            proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, timeout=120)
+            if proc.returncode != 0 or not out.exists():
+                said = first_error(proc.stderr + proc.stdout) or f"exit code {proc.returncode}"
+                raise ScenarioError(f"emissionsMap failed for vehicle type {vtype_id!r}: {said}")
+            # one line per pollutant: v;a;slope;name;mg/s
+            rows = [line.split(";") for line in out.read_text().splitlines()]
+            values = {row[3]: float(row[4]) for row in rows if len(row) == 5}
+        _IDLE_EMISSION[key] = (values["fuel"] / 1000.0, values["CO2"] / 1000.0)
+    return _IDLE_EMISSION[key]
+
+
 def _vtype(scenario: Scenario, vtype_id: str, color: str, controlled: bool) -> ET.Element:
     idm = scenario.idm
     energy = ENERGY_PRESETS[scenario.vehicles.energy_preset]
