@@ -565,6 +565,7 @@ def cmd_inspect(args: argparse.Namespace) -> int:
 def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     previous_sigterm = ray_session.handle_sigterm()
+    provenance.code_commit()  # pinned now: results record the code this process loaded
     code = EXIT_FAILURE
     try:
         args = _parser().parse_args(argv)

@@ -13,6 +13,7 @@ import yaml
 
 from ars_dist.config import canonical_json, from_dict
 from ars_dist.experiments import results_tables
+from ars_dist.store import provenance
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
@@ -119,3 +120,19 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
                  if p.is_file())
     assert got == ["cells/seed=0/config.yaml", "cells/seed=0/policy.npz", "cells/seed=0/result.json",
                    "provenance.json", "results.csv", "results.json", "results.md"]
+
+
+def test_provenance_keeps_the_commit_the_process_started_at_when_the_checkout_moves(tmp_path: Path) -> None:
+    """A long sweep's clone pulled mid-run: its cells still name the code that ran, and say where HEAD went."""
+    def git(*args: str) -> str:
+        return subprocess.run(["git", "-C", str(tmp_path), *args], capture_output=True, text=True,
+                              check=True).stdout.strip()
+
+    git("init", "-q")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "first")
+    first = git("rev-parse", "HEAD")
+    assert provenance.code_commit(tmp_path) == {"commit": first, "dirty": False}
+    assert "checkout_moved_to" not in provenance.collect(["x"], 1.0, {}, where=tmp_path)
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "second")
+    doc = provenance.collect(["x"], 1.0, {}, where=tmp_path)
+    assert doc["commit"] == first and doc["checkout_moved_to"] == git("rev-parse", "HEAD") != first

@@ -38,6 +38,18 @@ def git_commit(where: Path | None = None) -> dict[str, Any]:
     return {"commit": head, "dirty": bool(dirty)}
 
 
+_CODE_COMMIT: dict[Path, dict[str, Any]] = {}
+
+
+def code_commit(where: Path | None = None) -> dict[str, Any]:
+    """`git_commit` as it was when this process first asked (the CLI asks when it starts): the code the
+    process loaded, even if the checkout is pulled while a long sweep runs."""
+    root = where or Path(__file__).resolve().parents[1]
+    if root not in _CODE_COMMIT:
+        _CODE_COMMIT[root] = git_commit(root)
+    return _CODE_COMMIT[root]
+
+
 def machine() -> dict[str, Any]:
     cpu = ""
     try:
@@ -50,10 +62,15 @@ def machine() -> dict[str, Any]:
     return {"cpus": os.cpu_count(), "cpu": cpu, "system": platform.platform(), "hostname": platform.node()}
 
 
-def collect(command: list[str], wall_s: float, config_sha256: dict[str, str]) -> dict[str, Any]:
-    """The provenance document of one result (config_sha256: name → hash, e.g. per sweep cell)."""
+def collect(command: list[str], wall_s: float, config_sha256: dict[str, str],
+            where: Path | None = None) -> dict[str, Any]:
+    """The provenance document of one result (config_sha256: name → hash, e.g. per sweep cell). The commit
+    is the one the process started at; if the checkout has moved since, where it is now is recorded too."""
+    started, now = code_commit(where), git_commit(where)
+    moved = {"checkout_moved_to": now["commit"]} if now["commit"] != started["commit"] else {}
     return {
-        **git_commit(),
+        **started,
+        **moved,
         "command": command,
         "wall_s": round(wall_s, 1),
         "finished_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),

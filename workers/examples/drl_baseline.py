@@ -133,6 +133,7 @@ def _net_arch(text: str) -> list[int]:
 
 
 def main(argv: list[str] | None = None) -> int:
+    provenance.code_commit()  # pinned now: the result records the code this process loaded
     p = argparse.ArgumentParser(prog=f"python -m {MODULE}", description=__doc__.split("\n\n")[0])
     p.add_argument("config", type=Path)
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
