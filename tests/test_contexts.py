@@ -152,4 +152,8 @@ def test_one_policy_is_evaluated_in_each_context_on_the_test_seeds(ray_local, tm
     assert table[2].startswith(f"| short | {ours['energy_per_vehicle_wh']:.2f} | {ours['delay_per_vehicle_s']:.2f} | "
                                f"{ours['return']:.1f} | {short['energy_per_vehicle_wh']:.2f} | "
                                f"{short['delay_per_vehicle_s']:.2f} | {short['return']:.1f} |")
+    # the one policy's loss against the per-context one: paired by test seed (one training seed here: 2 pairs)
+    gaps = [a["return"] - b["return"] for a, b in zip(ours["episodes"], short["episodes"], strict=True)]
+    spread = evaluation.spread(gaps)
+    assert table[2].split(" | ")[7] == evaluation.signed(spread["mean"], spread["ci95"], 1)
     assert table[3].startswith("| long |") and table[4].startswith("| drawn (each test seed its own context) |")

@@ -290,21 +290,27 @@ def _stats(res: dict[str, Any] | None, key: str) -> dict[str, Any] | None:
 def contexts_table(folder: Path) -> str:
     """One policy trained over drawn contexts (`generalist/`, a sweep with evaluate_in) against a policy
     trained in each context alone (`specialists/`, a sweep over the same fixed values), IDM and GLOSA:
-    per context energy and delay per vehicle and the return; ARS mean ± 95 % CI over training seeds."""
+    per context energy and delay per vehicle and the return, and the one policy's loss against the
+    per-context one paired by training seed and test seed."""
     general = _load(folder / "generalist" / "results.json")["cells"]
     special = _load(folder / "specialists" / "results.json")["cells"]
     labels = list(general[0].get("evaluated_in", {})) if general else []
     lines = ["| context | one policy: energy/veh (Wh) | delay/veh (s) | return | per-context policy: energy/veh (Wh) "
-             "| delay/veh (s) | return | IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) "
-             "| GLOSA delay/veh (s) | training seeds |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+             "| delay/veh (s) | return | one − per-context: return | energy (Wh) | delay (s) | IDM energy/veh (Wh) "
+             "| IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) | training seeds |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
 
     def row(label: str, mine: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> str:
-        base = mine[0] if mine else {}
+        base = mine[0][1] if mine else {}
         cells = [label]
         for group in (mine, theirs):
-            cells += [_pm(_over_seeds(group, "ars", k), d) if group else "–"
+            cells += [_pm(_over_seeds([c for _seed, c in group], "ars", k), d) if group else "–"
                       for k, d in (("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2), ("return", 1))]
+        own = dict(theirs)  # the same training seed in both sweeps, evaluated on the same test seeds
+        pairs = [{"controllers": {"one": c["ars"], "own": own[seed]["ars"]}} for seed, c in mine if seed in own]
+        diff = paired_vs(pairs, "one", "own") if pairs else {}
+        cells += [evaluation.signed(diff.get(f"one_minus_own_{k}"), diff.get(f"one_minus_own_{k}_ci95"), d)
+                  for k, d in (("return", 1), ("energy_wh", 2), ("delay_s", 2))]
         for controller in ("idm", "glosa"):
             cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
         cells.append(f"{len(mine)} / {len(theirs) if theirs else '–'}")
@@ -312,14 +318,19 @@ def contexts_table(folder: Path) -> str:
 
     for label in labels:
         overrides = general[0]["evaluated_in"][label]["overrides"]
-        mine = [c["evaluated_in"][label]["controllers"] for c in general]
-        theirs = [c["controllers"] for c in special
+        mine = [(c["values"]["seed"], c["evaluated_in"][label]["controllers"]) for c in general]
+        theirs = [(c["values"]["seed"], c["controllers"]) for c in special
                   if all(overrides.get(k) == v for k, v in c["values"].items() if k != "seed")]
         lines.append(row(label, mine, theirs))
-    lines.append(row("drawn (each test seed its own context)", [c["controllers"] for c in general], []))
+    lines.append(row("drawn (each test seed its own context)", [(c["values"]["seed"], c["controllers"])
+                                                                for c in general], []))
     walls = [c["provenance"]["wall_s"] for c in general]
     special_walls = [c["provenance"]["wall_s"] for c in special]
-    lines += ["", f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
+    lines += ["", "ARS: mean ± 95 % CI over the training seeds (each the mean of its test episodes); "
+              "one − per-context: paired differences per training seed and test seed, pooled (mean ± 95 % CI; "
+              "a positive return, negative energy or delay favour the one policy); IDM, GLOSA: mean ± 95 % CI "
+              "over the test episodes.",
+              f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
               f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
               f"(its evaluations in every context included); the per-context policies {sum(special_walls):.0f} s "
               f"for all {len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
