@@ -569,6 +569,9 @@ def main(argv: list[str] | None = None) -> int:
     code = EXIT_FAILURE
     try:
         args = _parser().parse_args(argv)
+        for name, value in vars(args).items():  # paths: the OS refuses a NUL in a name (a ValueError, later)
+            if isinstance(value, (str, Path)) and "\x00" in str(value):
+                raise BadInput(f"{name}: {str(value)!r} cannot contain a NUL character")
         handler = {"train": cmd_train, "eval": cmd_eval, "inspect": cmd_inspect, "logs": cmd_logs,
                    "bench": cmd_bench, "sweep": cmd_sweep,
                    "report": cmd_report}[args.command]

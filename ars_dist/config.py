@@ -574,6 +574,8 @@ MAX_YAML_BYTES = 1024**2  # a config or sweep file is a few kB; a cap keeps a hu
 def read_yaml(path: str | Path, what: str = "config file") -> Any:
     """A YAML file's data, every way it can be bad (unreadable, too big, not UTF-8, invalid, too deeply
     nested) a one-line ConfigError naming the file."""
+    if "\x00" in str(path):  # the OS refuses such a name (ValueError, not OSError)
+        raise ConfigError(f"cannot read {what} {str(path)!r}: a file name cannot contain a NUL character")
     path = Path(path)
     try:
         if path.is_dir():
@@ -628,6 +630,8 @@ def _resolve_scenario_paths(data: dict[str, Any], folder: Path) -> None:
 
     for key in SCENARIO_PATH_KEYS:
         value = scenario.get(key)
+        if any(isinstance(v, str) and "\x00" in v for v in (value if isinstance(value, list) else [value])):
+            raise ConfigError(f"scenario.{key}: a file path cannot contain a NUL character")  # the OS refuses it
         if isinstance(value, list):
             scenario[key] = [absolute(v) for v in value]
         elif value is not None:

@@ -12,7 +12,7 @@ import os
 import tempfile
 from pathlib import Path
 
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from ars_dist import cli
@@ -74,6 +74,8 @@ def _check(argv: list[str]) -> None:
 
 @settings(max_examples=1500, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(key=st.sampled_from(KEYS), value=VALUES, env=ENVS)
+@example(key="scenario.additional_files", value="\x00", env="default")  # was exit 1: 'embedded null byte'
+@example(key="scenario.network", value="\x00", env="default")
 def test_any_value_for_any_config_key_is_exit_0_or_2(key: str, value: str, env: str) -> None:
     _check(["train", QUICKSTART, "--set", f"{key}={value}", "--set", f"workers.env={env}", "--dry-run",
             "--out", "out"])
@@ -94,3 +96,15 @@ TOKENS = st.sampled_from([
        extra=st.lists(TOKENS, max_size=6))
 def test_any_argument_list_is_exit_0_or_2(command: list[str], extra: list[str]) -> None:
     _check([*command, *extra, "--dry-run"])
+
+
+def test_a_nul_character_in_a_path_is_a_one_line_error() -> None:
+    """The OS refuses such a name with a ValueError (not an OSError): found by the property test above."""
+    for argv, said in (
+        (["train", QUICKSTART, "--out", "o\x00ut"], "error: out: 'o\\x00ut' cannot contain a NUL character"),
+        (["sweep", "s\x00.yaml", "--dry-run"], "error: sweep_file: 's\\x00.yaml' cannot contain a NUL character"),
+        (["train", QUICKSTART, "--set", "scenario.additional_files=[\x00]", "--dry-run", "--out", "out"],
+         "error: scenario.additional_files: a file path cannot contain a NUL character"),
+    ):
+        code, err, left = _run(argv)
+        assert (code, err.strip(), left) == (2, said, []), argv
