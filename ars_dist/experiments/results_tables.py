@@ -300,7 +300,7 @@ def contexts_table(folder: Path) -> str:
              "| IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) | training seeds |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
 
-    def row(label: str, mine: list[dict[str, Any]], theirs: list[dict[str, Any]]) -> str:
+    def row(label: str, mine: list[tuple[int, dict[str, Any]]], theirs: list[tuple[int, dict[str, Any]]]) -> str:
         base = mine[0][1] if mine else {}
         cells = [label]
         for group in (mine, theirs):
