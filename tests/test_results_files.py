@@ -136,3 +136,17 @@ def test_provenance_keeps_the_commit_the_process_started_at_when_the_checkout_mo
     git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-q", "--allow-empty", "-m", "second")
     doc = provenance.collect(["x"], 1.0, {}, where=tmp_path)
     assert doc["commit"] == first and doc["checkout_moved_to"] == git("rev-parse", "HEAD") != first
+
+
+def test_paper_table_puts_the_papers_row_beside_the_mean_over_training_seeds(tmp_path: Path) -> None:
+    cells = json.loads((REPO / "results/table2/results.json").read_text())["cells"]
+    er = [c for c in cells if c["values"]["mdp.reward"] == "episodic"][:2]
+    for cell, delay, energy in zip(er, (70.0, 80.0), (40.0, 42.0), strict=True):
+        cell["controllers"]["ars"].update(delay_per_vehicle_s=delay, energy_per_vehicle_wh=energy)
+    (tmp_path / "doc.json").write_text(json.dumps({"cells": er}))
+    idm = er[0]["controllers"]["idm"]["stats"]
+    saved = 100 * (idm["energy_per_vehicle_wh"]["mean"] - 41.0) / idm["energy_per_vehicle_wh"]["mean"]
+    row = results_tables.render("paper", "doc.json", tmp_path).splitlines()[2].split(" | ")
+    # mean ± t(0.975, 1) · std / √2 over the two seeds: 75 ± 12.706 · 7.071 / 1.414 = 75 ± 63.53
+    assert row[:5] == ["| episodic", "165.22", "75.00 ± 63.53", "26.20", "41.00 ± 12.71"]
+    assert row[7] == "82.9%" and row[8] == f"{saved:.1f}%" and row[-1] == "2 |"

@@ -23,6 +23,14 @@ from ars_dist.experiments.sweep import paired_vs
 
 BLOCK = re.compile(r"<!-- results: (\S+) (\S+) -->\n(.*?)<!-- /results -->", re.S)
 PAPER_IDM = {"delay_per_vehicle_s": 57.98, "energy_per_vehicle_wh": 612.42 / 4}  # Table II, 1+3
+# The paper's ARS rows, per vehicle (delay s, energy Wh): Table II gives the 1+3 platoon's total energy (÷ 4 here),
+# Table III (tab:sen) per vehicle already, keyed by ω1/ω2.
+# The paper's "ARS with DR" stands beside both readings of DR: the re-timed ER and energy plus distance.
+PAPER_ARS_TABLE2 = {"episodic": (165.22, 104.81 / 4), "distributed": (239.78, 156.85 / 4),
+                    "distributed_distance": (239.78, 156.85 / 4)}
+PAPER_ARS_TABLE3 = {"1/1": (133.84, 59.30), "1/2": (103.24, 92.99), "1/3": (96.38, 79.54), "1/4": (77.04, 83.48),
+                    "1/5": (61.04, 81.58), "1/6": (55.11, 70.98), "2/1": (164.64, 29.03), "3/1": (167.71, 31.55),
+                    "4/1": (163.78, 29.84), "5/1": (163.41, 29.73), "6/1": (165.78, 26.79)}
 
 
 def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
@@ -337,7 +345,66 @@ def contexts_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS = {"contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
+def _paper_row(values: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
+    """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
+    (Table II)."""
+    if "mdp.weights" in values:
+        w = values["mdp.weights"]
+        label = f"{w['energy']:g}/{w['delay']:g}"
+        return label, PAPER_ARS_TABLE3.get(label)
+    reward = values.get("mdp.reward", "episodic")
+    return str(reward), PAPER_ARS_TABLE2.get(reward)
+
+
+def paper_table(path: Path) -> str:
+    """A sweep's ARS rows next to the paper's (Table II by reward, Table III by ω1/ω2): delay and energy per
+    vehicle, mean ± 95 % CI over the training seeds (each the mean of its test episodes), and the paper's
+    "Imp." (% less than IDM), theirs against their IDM and ours against ours."""
+    cells = _load(path)["cells"]
+    groups: dict[str, tuple[dict[str, Any], list[dict[str, Any]]]] = {}
+    for c in cells:
+        point = {k: v for k, v in c["values"].items() if k != "seed"}
+        groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(c)
+    lines = ["| grid point | paper ARS delay/veh (s) | ARS delay/veh (s) | paper ARS energy/veh (Wh) "
+             "| ARS energy/veh (Wh) | paper Imp. delay | Imp. delay | paper Imp. energy | Imp. energy "
+             "| GLOSA delay/veh (s) | GLOSA energy/veh (Wh) | training seeds |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+
+    def pct(x: float | None) -> str:
+        return "–" if x is None else f"{x:.1f}%"
+
+    idm: dict[str, Any] = {}
+    for point, members in groups.values():
+        label, paper = _paper_row(point)
+        ctl = [m["controllers"] for m in members]
+        delay, energy = (_over_seeds(ctl, "ars", k) for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh"))
+        idm = ctl[0].get("idm", {})  # the same for every training seed and grid point of one scenario
+        glosa = ctl[0].get("glosa")
+        ours = [evaluation.saved_pct(idm.get(k), st["mean"]) for k, st in
+                (("delay_per_vehicle_s", delay), ("energy_per_vehicle_wh", energy))]
+        theirs = [None, None] if paper is None else [
+            evaluation.saved_pct(PAPER_IDM[k], v) for k, v in zip(("delay_per_vehicle_s", "energy_per_vehicle_wh"),
+                                                                  paper, strict=True)]
+        lines.append(
+            f"| {label} | {'–' if paper is None else f'{paper[0]:.2f}'} | {_pm(delay)} | "
+            f"{'–' if paper is None else f'{paper[1]:.2f}'} | {_pm(energy)} | {pct(theirs[0])} | {pct(ours[0])} | "
+            f"{pct(theirs[1])} | {pct(ours[1])} | {_pm(_stats(glosa, 'delay_per_vehicle_s'))} | "
+            f"{_pm(_stats(glosa, 'energy_per_vehicle_wh'))} | {len(members)} |")
+    lines.append(f"| IDM | {PAPER_IDM['delay_per_vehicle_s']:.2f} | {_pm(_stats(idm, 'delay_per_vehicle_s'))} | "
+                 f"{PAPER_IDM['energy_per_vehicle_wh']:.2f} | {_pm(_stats(idm, 'energy_per_vehicle_wh'))} "
+                 "| – | – | – | – | – | – | – |")
+    seeds = cells[0]["seeds"] if cells else []
+    lines += ["", f"Paper: its Table II/III ARS rows per vehicle (Table II's platoon totals ÷ 4; its DR row beside "
+              f"both readings of DR), Imp. against its own IDM row (Table II: "
+              f"{PAPER_IDM['delay_per_vehicle_s']:.2f} s, {PAPER_IDM['energy_per_vehicle_wh']:.2f} Wh). "
+              f"Here: mean ± 95 % CI over the training seeds of each "
+              f"policy's mean over {len(seeds)} test episodes"
+              + (f" ({seeds[0]}–{seeds[-1]})" if seeds else "") + "; IDM and GLOSA: mean ± 95 % CI over the "
+              "test episodes; Imp. against this IDM."]
+    return "\n".join(lines)
+
+
+KINDS = {"paper": paper_table, "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table}
