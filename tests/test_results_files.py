@@ -8,6 +8,7 @@ import json
 import subprocess
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -150,3 +151,29 @@ def test_paper_table_puts_the_papers_row_beside_the_mean_over_training_seeds(tmp
     # mean ± t(0.975, 1) · std / √2 over the two seeds: 75 ± 12.706 · 7.071 / 1.414 = 75 ± 63.53
     assert row[:5] == ["| episodic", "165.22", "75.00 ± 63.53", "26.20", "41.00 ± 12.71"]
     assert row[7] == "82.9%" and row[8] == f"{saved:.1f}%" and row[-1] == "2 |"
+
+
+def test_paper_table_maps_each_weight_ratio_to_the_papers_table3_row_and_refuses_other_grids(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cells = json.loads((REPO / "results/table3/results.json").read_text())["cells"]
+    one_sixth = [c for c in cells if c["values"]["mdp.weights"] == {"energy": 1.0, "delay": 6.0}]
+    (tmp_path / "doc.json").write_text(json.dumps({"cells": one_sixth}))
+    row = results_tables.render("paper", "doc.json", tmp_path).splitlines()[2].split(" | ")
+    assert row[:2] == ["| 1/6", "55.11"] and row[3] == "70.98" and row[7] == "53.6%"  # the paper's tab:sen
+    platoon = [{**c, "values": {"scenario.platoon.hdvs": 3, "seed": c["values"]["seed"]}} for c in one_sixth]
+    (tmp_path / "doc.json").write_text(json.dumps({"cells": platoon}))
+    (tmp_path / "README.md").write_text("<!-- results: paper doc.json -->\n<!-- /results -->\n")
+    assert results_tables.main([str(tmp_path / "README.md"), "--write"]) == 2
+    assert capsys.readouterr().err.strip() == (
+        "error: paper table: grid point {'scenario.platoon.hdvs': 3} is neither Table II's mdp.reward nor "
+        "Table III's mdp.weights")
+    assert (tmp_path / "README.md").read_text() == "<!-- results: paper doc.json -->\n<!-- /results -->\n"
+
+
+def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -> None:
+    """Same config and seed → same θ: trained at 8dcbcfa (Table II) and at ab3b9c3 (Table III), the README says so."""
+    for seed in (0, 1, 2):
+        a = np.load(REPO / f"results/table2/cells/reward=episodic__seed={seed}/policy.npz")
+        b = np.load(REPO / f"results/table3/cells/weights=energy6.0-delay1.0__seed={seed}/policy.npz")
+        for key in ("theta", "obs_mean", "obs_m2", "obs_count"):
+            assert np.array_equal(a[key], b[key]), (seed, key)

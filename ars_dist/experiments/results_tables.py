@@ -345,15 +345,16 @@ def contexts_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
-def _paper_row(values: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
+def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
-    (Table II)."""
-    if "mdp.weights" in values:
-        w = values["mdp.weights"]
+    (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
+    if set(point) == {"mdp.weights"}:
+        w = point["mdp.weights"]
         label = f"{w['energy']:g}/{w['delay']:g}"
         return label, PAPER_ARS_TABLE3.get(label)
-    reward = values.get("mdp.reward", "episodic")
-    return str(reward), PAPER_ARS_TABLE2.get(reward)
+    if set(point) == {"mdp.reward"}:
+        return str(point["mdp.reward"]), PAPER_ARS_TABLE2.get(point["mdp.reward"])
+    raise ValueError(f"paper table: grid point {point} is neither Table II's mdp.reward nor Table III's mdp.weights")
 
 
 def paper_table(path: Path) -> str:
@@ -361,10 +362,6 @@ def paper_table(path: Path) -> str:
     vehicle, mean ± 95 % CI over the training seeds (each the mean of its test episodes), and the paper's
     "Imp." (% less than IDM), theirs against their IDM and ours against ours."""
     cells = _load(path)["cells"]
-    groups: dict[str, tuple[dict[str, Any], list[dict[str, Any]]]] = {}
-    for c in cells:
-        point = {k: v for k, v in c["values"].items() if k != "seed"}
-        groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(c)
     lines = ["| grid point | paper ARS delay/veh (s) | ARS delay/veh (s) | paper ARS energy/veh (Wh) "
              "| ARS energy/veh (Wh) | paper Imp. delay | Imp. delay | paper Imp. energy | Imp. energy "
              "| GLOSA delay/veh (s) | GLOSA energy/veh (Wh) | training seeds |",
@@ -373,12 +370,15 @@ def paper_table(path: Path) -> str:
     def pct(x: float | None) -> str:
         return "–" if x is None else f"{x:.1f}%"
 
-    idm: dict[str, Any] = {}
-    for point, members in groups.values():
+    idms = {json.dumps([c["controllers"]["idm"][k] for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh")])
+            for c in cells}
+    if len(idms) != 1:  # one IDM row: the grid (weights, reward) must not change the scenario IDM drives in
+        raise ValueError(f"paper table: {path} has {len(idms)} different IDM results, one expected")
+    idm = cells[0]["controllers"]["idm"]
+    for point, members in sweep_mod.by_grid_point(cells):
         label, paper = _paper_row(point)
         ctl = [m["controllers"] for m in members]
         delay, energy = (_over_seeds(ctl, "ars", k) for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh"))
-        idm = ctl[0].get("idm", {})  # the same for every training seed and grid point of one scenario
         glosa = ctl[0].get("glosa")
         ours = [evaluation.saved_pct(idm.get(k), st["mean"]) for k, st in
                 (("delay_per_vehicle_s", delay), ("energy_per_vehicle_wh", energy))]
@@ -438,7 +438,14 @@ def publish(sweep_dir: Path, dest: Path) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = list(argv if argv is not None else sys.argv[1:])
+    try:
+        return _main(list(argv if argv is not None else sys.argv[1:]))
+    except (OSError, ValueError, KeyError) as exc:  # a missing file, a kind or grid the table cannot show
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+def _main(argv: list[str]) -> int:
     if argv[:1] == ["publish"] and len(argv) == 3:
         publish(Path(argv[1]), Path(argv[2]))
         return 0

@@ -291,6 +291,15 @@ def _grid_point(values: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in values.items() if k != "seed"}
 
 
+def by_grid_point(results: list[dict[str, Any]]) -> list[tuple[dict[str, Any], list[dict[str, Any]]]]:
+    """The cells grouped by grid point (their training seeds together), in the order the points first appear."""
+    groups: dict[str, tuple[dict[str, Any], list[dict[str, Any]]]] = {}
+    for r in results:  # keyed by JSON: grid values may be mappings (e.g. mdp.weights)
+        point = _grid_point(r["values"])
+        groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(r)
+    return list(groups.values())
+
+
 def _cut_episodes(res: dict[str, Any]) -> int:
     """Episodes without the platoon across in one cell's result (a result.json from before the count:
     from its episodes)."""
@@ -302,16 +311,12 @@ def _cut_episodes(res: dict[str, Any]) -> int:
 def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     """One row per grid point without its training seed: per controller the mean over seeds of the
     per-cell means, and the spread over training seeds."""
-    groups: dict[str, tuple[dict[str, Any], list[dict[str, Any]]]] = {}
-    for r in results:  # keyed by JSON: grid values may be mappings (e.g. mdp.weights)
-        point = _grid_point(r["values"])
-        groups.setdefault(json.dumps(point, sort_keys=True), (point, []))[1].append(r)
     metrics = [("energy_per_vehicle_wh", "energy_wh"), ("delay_per_vehicle_s", "delay_s"),
                ("stops_per_vehicle", "stops"), ("return", "return")]
     if any(res.get(key) for r in results for res in r["controllers"].values() for key in evaluation.EMISSION_METRICS):
         metrics += [("fuel_per_vehicle_g", "fuel_g"), ("co2_per_vehicle_g", "co2_g")]  # a combustion fleet
     rows = []
-    for point, members in groups.values():
+    for point, members in by_grid_point(results):
         row: dict[str, Any] = dict(point)
         row["training_seeds"] = len(members)
         for controller in sweep.controllers:
