@@ -485,7 +485,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     doc = provenance.collect(provenance.command_line(), time.perf_counter() - started,
                              {cell.cell_id: cell.config.sha256() for cell in sweep.cells})
     doc["note"] = ("wall_s is this invocation's: finished cells read back from an earlier run cost nothing; "
-                   "cells gives each cell's own commit and wall time")
+                   "cells_wall_s sums every cell's own wall time, cells gives each cell's commit and wall time")
+    doc.update(sweep_mod.cells_summary(results))
     doc["cells"] = sweep_mod.cell_provenance(results)
     run_files.atomic_write_bytes(out / provenance.FILE, run_files.json_text(doc, indent=1).encode())
     print((out / "results.md").read_text())

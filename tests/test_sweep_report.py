@@ -67,6 +67,9 @@ def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
     cells = sweep.cell_provenance(again)
     assert set(cells) == {"seed=0", "seed=1"} and {c["commit"] for c in cells.values()} == {head}
     assert all(c["wall_s"] > 0 for c in cells.values())
+    summary = sweep.cells_summary(again)  # a resumed sweep's total is the cells' sum, not the last invocation's
+    assert summary == {"cells_wall_s": round(sum(c["wall_s"] for c in cells.values()), 1), "cells_with_wall": 2,
+                       "cell_commits": [head]}
     assert results[0]["provenance"]["config_sha256"] == {"seed=0": sw.cells[0].config.sha256()}
 
 

@@ -286,6 +286,15 @@ def cell_provenance(results: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
     return out
 
 
+def cells_summary(results: list[dict[str, Any]]) -> dict[str, Any]:
+    """What the cells cost in all (their training and evaluation wall, summed) and the commits they ran at:
+    honest for a sweep resumed across invocations, whose own wall_s counts only the last one."""
+    cells = cell_provenance(results)
+    walls = [c["wall_s"] for c in cells.values() if c["wall_s"] is not None]
+    return {"cells_wall_s": round(sum(walls), 1), "cells_with_wall": len(walls),
+            "cell_commits": sorted({c["commit"] for c in cells.values() if c["commit"]})}
+
+
 def _grid_point(values: dict[str, Any]) -> dict[str, Any]:
     """A cell's values without its training seed: the row of the table it averages into."""
     return {k: v for k, v in values.items() if k != "seed"}
