@@ -170,6 +170,16 @@ def test_paper_table_maps_each_weight_ratio_to_the_papers_table3_row_and_refuses
     assert (tmp_path / "README.md").read_text() == "<!-- results: paper doc.json -->\n<!-- /results -->\n"
 
 
+def test_versus_table_names_the_training_seed_only_when_a_sweep_has_several(tmp_path: Path) -> None:
+    cells = json.loads((REPO / "results/table3/results.json").read_text())["cells"]
+    one_sixth = [c for c in cells if c["values"]["mdp.weights"] == {"energy": 1.0, "delay": 6.0}]
+    (tmp_path / "doc.json").write_text(json.dumps({"cells": one_sixth}))
+    labels = [row.split(" | ")[0] for row in results_tables.render("versus", "doc.json", tmp_path).splitlines()[2:5]]
+    assert labels == ["| weights 1/6, seed 0", "| weights 1/6, seed 1", "| weights 1/6, seed 2"]
+    (tmp_path / "doc.json").write_text(json.dumps({"cells": one_sixth[:1]}))
+    assert results_tables.render("versus", "doc.json", tmp_path).splitlines()[2].startswith("| weights 1/6 | ")
+
+
 def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -> None:
     """Same config and seed → same θ: trained at 8dcbcfa (Table II) and at ab3b9c3 (Table III), the README says so."""
     for seed in (0, 1, 2):

@@ -78,9 +78,11 @@ def _point(values: dict[str, Any]) -> str:
 
 
 def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
-    """Per grid point of a sweep: a and b's return, energy and delay (mean ± 95 % CI over the evaluation
-    seeds) and the paired differences, with the verdict of issue 11's criterion."""
+    """Per cell of a sweep: a and b's return, energy and delay (mean ± 95 % CI over the evaluation
+    seeds) and the paired differences, with the verdict of issue 11's criterion. Rows name the grid
+    point, and the training seed when the sweep has more than one."""
     doc = _load(path)
+    several_seeds = len({c["values"].get("seed") for c in doc["cells"]}) > 1
     lines = [f"| grid point | {a} return | {b} return | {a} − {b} return | {a} energy/veh (Wh) | {b} energy/veh (Wh) "
              f"| {a} delay/veh (s) | {b} delay/veh (s) | {a} − {b} energy | {a} − {b} delay | cut ({a}/{b}) "
              f"| {a} ≥ {b} |",
@@ -100,8 +102,10 @@ def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
                    ("within CI" if ret is not None and ret + ret_ci >= 0 else "no")) + (
             f", dominated by {b}" if dominated else "")
         cut = f"{ra.get('cut_episodes', 0)}/{rb.get('cut_episodes', 0)}"
+        cell_seed = cell["values"].get("seed")
         lines.append(
-            f"| {_point(cell['values'])} | {_pm(ra['stats']['return'], 1)} | {_pm(rb['stats']['return'], 1)} | "
+            f"| {_point(cell['values'])}{f', seed {cell_seed}' if several_seeds else ''} | "
+            f"{_pm(ra['stats']['return'], 1)} | {_pm(rb['stats']['return'], 1)} | "
             f"{diff['return']} | {_pm(ra['stats']['energy_per_vehicle_wh'])} | "
             f"{_pm(rb['stats']['energy_per_vehicle_wh'])} | {_pm(ra['stats']['delay_per_vehicle_s'])} | "
             f"{_pm(rb['stats']['delay_per_vehicle_s'])} | {diff['energy_wh']} | {diff['delay_s']} | {cut} | "
