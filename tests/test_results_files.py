@@ -110,8 +110,11 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
     sweep = tmp_path / "runs" / "s"
     run = sweep / "cells" / "seed=0" / "run"
     (run / "checkpoints").mkdir(parents=True)
-    for name in ("results.json", "results.csv", "results.md", "provenance.json"):
+    for name in ("results.csv", "results.md"):
         (sweep / name).write_text(name)
+    made = {"commit": "abc", "wall_s": 12.5}
+    (sweep / "results.json").write_text(json.dumps({"cells": [{"cell": "seed=0", "provenance": made}]}))
+    (sweep / "provenance.json").write_text(json.dumps({"wall_s": 1.0}))  # a resumed sweep's last invocation
     (run / "config.yaml").write_text("name: s\n")
     (run / "policy.npz").write_bytes(b"PK")
     (run / "checkpoints" / "big.bin").write_bytes(b"x" * 100)
@@ -121,6 +124,9 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
                  if p.is_file())
     assert got == ["cells/seed=0/config.yaml", "cells/seed=0/policy.npz", "cells/seed=0/result.json",
                    "provenance.json", "results.csv", "results.json", "results.md"]
+    # a sweep written before sweeps summed their cells' walls gets the sum when it is published
+    assert json.loads((tmp_path / "results" / "s" / "provenance.json").read_text()) == {
+        "wall_s": 1.0, "cells_wall_s": 12.5, "cells_with_wall": 1, "cell_commits": ["abc"]}
 
 
 def test_provenance_keeps_the_commit_the_process_started_at_when_the_checkout_moves(tmp_path: Path) -> None:

@@ -431,6 +431,10 @@ def publish(sweep_dir: Path, dest: Path) -> None:
     dest.mkdir(parents=True, exist_ok=True)
     for name in ("results.json", "results.csv", "results.md", "provenance.json"):
         shutil.copy2(sweep_dir / name, dest / name)
+    prov = _load(dest / "provenance.json")
+    if "cells_wall_s" not in prov:  # written by a version before sweeps summed their cells' walls
+        prov.update(sweep_mod.cells_summary(_load(dest / "results.json")["cells"]))
+        (dest / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
     for cell in sorted((sweep_dir / "cells").iterdir()):
         (dest / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
         for source in (cell / "run" / "config.yaml", cell / "run" / "policy.npz", cell / "result.json"):
