@@ -191,5 +191,23 @@ def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -
     for seed in (0, 1, 2):
         a = np.load(REPO / f"results/table2/cells/reward=episodic__seed={seed}/policy.npz")
         b = np.load(REPO / f"results/table3/cells/weights=energy6.0-delay1.0__seed={seed}/policy.npz")
+        c = np.load(REPO / f"results/platoon/cells/hdvs=3__seed={seed}/policy.npz")  # Fig. 8's n = 3, too
         for key in ("theta", "obs_mean", "obs_m2", "obs_count"):
-            assert np.array_equal(a[key], b[key]), (seed, key)
+            assert np.array_equal(a[key], b[key]) and np.array_equal(a[key], c[key]), (seed, key)
+
+
+def test_k_ablations_baselines_are_the_same_episodes_at_both_commits_its_cells_ran_at() -> None:
+    """results/directions_linear mixes cells of cc2d256 and ab3b9c3; the README says IDM and GLOSA agree bit for bit
+    (the newer cells add fuel and CO2 fields, which an electric fleet leaves at 0)."""
+    added = {"fuel_per_vehicle_g", "co2_per_vehicle_g", "fuel_g", "co2_g", "powertrain"}
+
+    def without_added(o: object) -> object:
+        if isinstance(o, dict):
+            return {k: without_added(v) for k, v in o.items() if k not in added}
+        return [without_added(v) for v in o] if isinstance(o, list) else o
+
+    cells = json.loads((REPO / "results/directions_linear/results.json").read_text())["cells"]
+    assert {c["provenance"]["commit"][:7] for c in cells} == {"cc2d256", "ab3b9c3"}
+    for controller in ("idm", "glosa"):
+        episodes = [without_added(c["controllers"][controller]["episodes"]) for c in cells]
+        assert all(e == episodes[0] for e in episodes), controller
