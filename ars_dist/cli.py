@@ -94,7 +94,9 @@ def _parser() -> argparse.ArgumentParser:
     rp.add_argument("--trust", action="store_true", help=TRUST_HELP)
     rp.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR",
                     help="a deep-RL baseline run (ars_workers.examples.drl_baseline) to draw next to a run's "
-                         "learning curve (paper Fig. 5)")
+                         "learning curve (paper Fig. 5); for a sweep over mdp.weights, a folder of DIR/*/eval.json "
+                         "(`ars-dist eval --json`, controller LABEL, one per ω) to draw against the weights "
+                         "(paper Fig. 10)")
 
     b = sub.add_parser("bench", help="performance ratios, measured side by side (a few minutes)")
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
@@ -493,6 +495,38 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _compare_folders(items: list[str], target: Path, is_sweep: bool) -> dict[str, Path]:
+    """--compare LABEL=DIR: a drl_baseline run (DIR/curve.jsonl) beside a run; beside a sweep over mdp.weights,
+    DIR/*/eval.json documents that evaluate controller LABEL (one per ω)."""
+    compare: dict[str, Path] = {}
+    for item in items:
+        label, sep, folder = item.partition("=")
+        if is_sweep:
+            ok = bool(sep and label) and any(
+                label in _json_or_none(p).get("controllers", {}) for p in Path(folder).glob("*/eval.json"))
+            if not ok:
+                raise BadInput(f"--compare beside a sweep expects LABEL=DIR with DIR/*/eval.json evaluating "
+                               f"controller LABEL, got '{item}'")
+        elif not sep or not label or not (Path(folder) / "curve.jsonl").is_file():
+            raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a drl_baseline run), got '{item}'")
+        compare[label] = Path(folder)
+    if compare and is_sweep:
+        cells = json.loads((target / "results.json").read_text())["cells"]
+        if not all("mdp.weights" in c.get("values", {}) for c in cells):
+            raise BadInput(f"--compare beside a sweep draws against the weights: {target} is not a sweep over "
+                           "mdp.weights")
+    return compare
+
+
+def _json_or_none(path: Path) -> dict[str, Any]:
+    """A JSON document, or {} when the file is not one (a --compare folder may hold other files)."""
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    return doc if isinstance(doc, dict) else {}
+
+
 def cmd_report(args: argparse.Namespace) -> int:
     from ars_dist.experiments import report
     from ars_dist.pool.worker_pool import WorkerPool
@@ -513,21 +547,14 @@ def cmd_report(args: argparse.Namespace) -> int:
         configs = [run_files.load_snapshot(target).config]  # a clear error for a path that is neither
     for c in configs:
         _check_trusted(c, target, args)
-    compare: dict[str, Path] = {}
-    for item in args.compare:
-        label, sep, folder = item.partition("=")
-        if not sep or not label or not (Path(folder) / "curve.jsonl").is_file():
-            raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a drl_baseline run), "
-                           f"got '{item}'")
-        compare[label] = Path(folder)
-    if compare and is_sweep:
-        raise BadInput("--compare draws next to one run's learning curve: give a run directory, not a sweep")
+    compare = _compare_folders(args.compare, target, is_sweep)
     config = configs[0]
     _lock(target, "report")  # it writes target/report/
     ray_session.start(None, args.workers)
     pool = WorkerPool(config, args.workers)
     try:
-        out = report.report_sweep(target, pool) if is_sweep else report.report_run(target, pool, args.episodes, compare)
+        out = (report.report_sweep(target, pool, compare) if is_sweep
+               else report.report_run(target, pool, args.episodes, compare))
     finally:
         pool.shutdown()
     print(f"report → {out / 'README.md'}", file=sys.stderr)

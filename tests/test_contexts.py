@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from ars_dist.config import Config, ConfigError
-from ars_dist.experiments import evaluation, results_tables, sweep
+from ars_dist.experiments import evaluation, publish, results_tables, sweep
 from ars_dist.experiments.trainer import TrainState, train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store import checkpoints
@@ -144,7 +144,7 @@ def test_one_policy_is_evaluated_in_each_context_on_the_test_seeds(ray_local, tm
         pool.shutdown()
     for name in ("generalist", "specialists"):
         (tmp_path / "runs" / name / "provenance.json").write_text("{}")  # the CLI's; not what is checked here
-        results_tables.publish(tmp_path / "runs" / name, tmp_path / "results" / "contexts" / name)
+        publish.publish(tmp_path / "runs" / name, tmp_path / "results" / "contexts" / name)
     table = results_tables.contexts_table(tmp_path / "results" / "contexts").splitlines()
     spec = json.loads((tmp_path / "results" / "contexts" / "specialists" / "results.json").read_text())["cells"]
     short = next(c for c in spec if c["values"]["scenario.signal.green"] == 20)["controllers"]["ars"]

@@ -166,7 +166,7 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
 def test_a_gymnasium_sweep_tabulates_returns(tmp_path: Path) -> None:
     """`ars-dist sweep` and `report` on a gymnasium task, and Mania et al.'s table from the published folder."""
     pytest.importorskip("gymnasium")
-    from ars_dist.experiments import results_tables
+    from ars_dist.experiments import publish, results_tables
 
     spec = tmp_path / "pend.yaml"
     spec.write_text(f"""
@@ -192,7 +192,7 @@ parallel: 2
     assert f"| 2 | {mean:.1f} |" in text and "](training.png)" in text and "timespace" not in text
     assert (out / "report" / "training.png").stat().st_size > 1000
 
-    results_tables.publish(out, tmp_path / "results" / "mania" / "pendulum")
+    publish.publish(out, tmp_path / "results" / "mania" / "pendulum")
     first = min(r["learning_curve"][0]["eval_return"] for r in results)  # both seeds reach it at their first eval
     row = results_tables.mania_table(tmp_path / "results" / "mania", {"Pendulum": (first, 0)}).splitlines()[2]
     assert row.startswith(f"| Pendulum-v1 | {first} | 0 | 4, 4 | 2/2 | 8 | {mean:.0f} ± ")

@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from ars_dist.config import canonical_json, from_dict
-from ars_dist.experiments import results_tables
+from ars_dist.experiments import publish, results_tables
 from ars_dist.store import provenance
 
 REPO = Path(__file__).resolve().parents[1]
@@ -106,7 +106,7 @@ def test_other_results_name_an_existing_commit_and_their_command(path: Path) -> 
     assert prov["commit"] and _commit_exists(prov["commit"]) and prov["command"] and prov["wall_s"] > 0
 
 
-def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
+def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     sweep = tmp_path / "runs" / "s"
     run = sweep / "cells" / "seed=0" / "run"
     (run / "checkpoints").mkdir(parents=True)
@@ -119,7 +119,7 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
     (run / "policy.npz").write_bytes(b"PK")
     (run / "checkpoints" / "big.bin").write_bytes(b"x" * 100)
     (sweep / "cells" / "seed=0" / "result.json").write_text("{}")
-    results_tables.publish(sweep, tmp_path / "results" / "s")
+    publish.publish(sweep, tmp_path / "results" / "s")
     got = sorted(str(p.relative_to(tmp_path / "results" / "s")) for p in (tmp_path / "results" / "s").rglob("*")
                  if p.is_file())
     assert got == ["cells/seed=0/config.yaml", "cells/seed=0/policy.npz", "cells/seed=0/result.json",
@@ -127,6 +127,21 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path) -> None:
     # a sweep written before sweeps summed their cells' walls gets the sum when it is published
     assert json.loads((tmp_path / "results" / "s" / "provenance.json").read_text()) == {
         "wall_s": 1.0, "cells_wall_s": 12.5, "cells_with_wall": 1, "cell_commits": ["abc"]}
+    # a republish that fails half-way (a cell's result unreadable) leaves the published folder as it was
+    dest = tmp_path / "results" / "s"
+    before = {str(p.relative_to(dest)): p.read_bytes() for p in dest.rglob("*") if p.is_file()}
+    (sweep / "results.md").write_text("changed")
+    (sweep / "cells" / "seed=0" / "result.json").unlink()
+    (sweep / "cells" / "seed=0" / "result.json").mkdir()  # copy2 of a directory: IsADirectoryError
+    with pytest.raises(IsADirectoryError):
+        publish.publish(sweep, dest)
+    assert {str(p.relative_to(dest)): p.read_bytes() for p in dest.rglob("*") if p.is_file()} == before
+    assert sorted(p.name for p in dest.parent.iterdir()) == ["s"]  # no staging folder left beside it
+    # a folder that is no finished sweep: a one-line error naming what is missing, exit 2, nothing written
+    assert publish.main([str(tmp_path / "nothing"), str(tmp_path / "results" / "t")]) == 2
+    assert not (tmp_path / "results" / "t").exists()
+    assert capsys.readouterr().err == (f"error: {tmp_path / 'nothing'} is not a finished sweep: no results.json, "
+                                       "results.csv, results.md, provenance.json\n")
 
 
 def test_provenance_keeps_the_commit_the_process_started_at_when_the_checkout_moves(tmp_path: Path) -> None:

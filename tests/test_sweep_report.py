@@ -99,6 +99,36 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
     assert "| ars |" in text and "](learning_curves.png)" in text
     proc = run_cli("report", str(run_dir), "--compare", f"ppo={out}", timeout=60)
     assert proc.returncode == 2 and "--compare expects LABEL=DIR with DIR/curve.jsonl" in proc.stderr
+    proc = run_cli("report", str(out), "--compare", f"ppo={drl}", timeout=60)  # beside a sweep: eval.json files
+    assert proc.returncode == 2 and "expects LABEL=DIR with DIR/*/eval.json evaluating controller LABEL" in proc.stderr
+    evals = _evals_at_weights(out.parent / "evals", [(6.0, 1.0)])
+    proc = run_cli("report", str(out), "--compare", f"ppo={evals}", timeout=60)
+    assert proc.returncode == 2 and f"{out} is not a sweep over mdp.weights" in proc.stderr
+
+
+def _evals_at_weights(folder: Path, weights: list[tuple[float, float]]) -> Path:
+    """results/drl_test/eval.json's PPO row as if evaluated at each ω (only the config's weights changed)."""
+    doc = json.loads((Path(__file__).resolve().parents[1] / "results" / "drl_test" / "eval.json").read_text())
+    doc["controllers"] = {"ppo": doc["controllers"]["ppo"]}
+    for energy, delay in weights:
+        doc["config"]["mdp"]["weights"] = {"energy": energy, "delay": delay}
+        (folder / f"w{energy:g}-{delay:g}").mkdir(parents=True)
+        (folder / f"w{energy:g}-{delay:g}" / "eval.json").write_text(json.dumps(doc))
+    return folder
+
+
+def test_a_baseline_evaluated_at_each_weight_is_a_series_against_the_weights(tmp_path: Path) -> None:
+    folder = _evals_at_weights(tmp_path, [(6.0, 1.0), (1.0, 2.0)])
+    (tmp_path / "notes").mkdir()
+    (tmp_path / "notes" / "eval.json").write_text("{}")  # not an evaluation of 'ppo': left out
+    cells = report.evaluated_at_weights(folder, "ppo")
+    assert [c["values"]["mdp.weights"] for c in cells] == [{"energy": 1.0, "delay": 2.0}, {"energy": 6.0, "delay": 1.0}]
+    series = report.weight_series(cells, "ppo", "delay_per_vehicle_s")
+    stats = cells[0]["controllers"]["ppo"]["stats"]["delay_per_vehicle_s"]
+    assert [r for r, _ in series] == [0.5, 6.0]
+    assert series[0][1]["mean"] == pytest.approx(stats["mean"], rel=1e-12)  # 71.98694524495677 s, its 25 episodes
+    assert series[1][1]["ci95"] == pytest.approx(stats["ci95"], rel=1e-12)
+    assert report.evaluated_at_weights(folder, "ddpg") == []
 
 
 def test_smoothing_is_the_papers() -> None:

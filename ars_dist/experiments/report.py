@@ -224,6 +224,18 @@ def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> lis
     return [(ratio, evaluation.spread(v)) for ratio, v in sorted(pooled.items()) if v]
 
 
+def evaluated_at_weights(folder: Path, label: str) -> list[dict[str, Any]]:
+    """A baseline trained and evaluated at each ω on its own (`ars-dist eval --json` into folder/*/eval.json,
+    its controller named `label`), as sweep-shaped cells for `weight_series`."""
+    cells = []
+    for path in sorted(folder.glob("*/eval.json")):
+        doc = json.loads(path.read_text())
+        if label in doc.get("controllers", {}):
+            cells.append({"values": {"mdp.weights": doc["config"]["mdp"]["weights"]},
+                          "controllers": {label: doc["controllers"][label]}})
+    return cells
+
+
 def _ratio_label(ratio: float) -> str:
     return f"{ratio:g}/1" if ratio >= 1 else f"1/{1 / ratio:g}"
 
@@ -343,8 +355,10 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict
     return out
 
 
-def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
-    """Figures and page for a sweep; the episodes it needs run on `pool` (the caller owns it)."""
+def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | None = None) -> Path:
+    """Figures and page for a sweep; the episodes it needs run on `pool` (the caller owns it). `compare`:
+    baselines evaluated at the sweep's ω on their own (label → folder of */eval.json), drawn beside the
+    sweep's controllers against the weights (paper Fig. 10)."""
     out = sweep_dir / "report"
     out.mkdir(exist_ok=True)
     doc = json.loads((sweep_dir / "results.json").read_text())
@@ -366,7 +380,9 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
     distributions(groups, controllers, out / "distributions.png")
     by_weights = all("mdp.weights" in c["values"] for c in doc["cells"])
     if by_weights:
-        weight_curves(doc["cells"], controllers, out / "weights.png")
+        extra = {label: evaluated_at_weights(folder, label) for label, folder in (compare or {}).items()}
+        weight_curves(doc["cells"] + [c for cells in extra.values() for c in cells], controllers + list(extra),
+                      out / "weights.png")
     # Time–space: the first training seed of up to three groups (first, middle, last), each next to IDM
     # in its own scenario, on the first evaluation seed.
     names = list(groups)
@@ -383,8 +399,10 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool) -> Path:
         "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
         "## Controllers per grid point", "", "![controllers per grid point](grid.png)", "",
         "## Distributions over the evaluation episodes", "", "![distributions](distributions.png)", "",
-        *(["## Delay and energy against the weights", "", "![against the weights](weights.png)", ""]
-          if by_weights else []),
+        *(["## Delay and energy against the weights", "",
+           *([f"Beside the sweep: {', '.join(f'{k} ({v})' for k, v in (compare or {}).items())}, one policy "
+              "trained and evaluated at each ω, band over its evaluation episodes.", ""] if compare else []),
+           "![against the weights](weights.png)", ""] if by_weights else []),
         f"## Time–space diagrams (first training seed of {', '.join(picked)}; evaluation seed {seed})", "",
         "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",
         "![time-space](timespace.png)", "",

@@ -3,15 +3,13 @@
 A README table sits between `<!-- results: KIND PATH -->` and `<!-- /results -->`; `render(KIND, PATH)`
 rebuilds it from the file, so a test can fail when the README and the results drift apart.
 `python -m ars_dist.experiments.results_tables README.md [--write]` prints every block as the files say it should
-be (or rewrites them in place);
-`python -m ars_dist.experiments.results_tables publish SWEEP_DIR results/NAME` copies a sweep's small files there.
+be (or rewrites them in place). Copying a sweep into results/ is `ars_dist.experiments.publish`.
 """
 
 from __future__ import annotations
 
 import json
 import re
-import shutil
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -31,6 +29,16 @@ PAPER_ARS_TABLE2 = {"episodic": (165.22, 104.81 / 4), "distributed": (239.78, 15
 PAPER_ARS_TABLE3 = {"1/1": (133.84, 59.30), "1/2": (103.24, 92.99), "1/3": (96.38, 79.54), "1/4": (77.04, 83.48),
                     "1/5": (61.04, 81.58), "1/6": (55.11, 70.98), "2/1": (164.64, 29.03), "3/1": (167.71, 31.55),
                     "4/1": (163.78, 29.84), "5/1": (163.41, 29.73), "6/1": (165.78, 26.79)}
+
+# The paper's DRL columns of Table III (tab:sen), per vehicle (delay s, energy Wh), keyed by ω1/ω2.
+PAPER_DRL_TABLE3 = {
+    "ppo-dr": {"1/1": (116.24, 99.47), "1/2": (107.44, 126.26), "1/3": (78.71, 106.04), "1/4": (96.77, 124.78),
+               "1/5": (124.84, 106.10), "1/6": (98.64, 88.01), "2/1": (72.78, 113.87), "3/1": (67.78, 95.69),
+               "4/1": (90.91, 112.64), "5/1": (98.91, 102.88), "6/1": (154.18, 48.40)},
+    "ddpg": {"1/1": (61.78, 89.78), "1/2": (162.51, 78.27), "1/3": (81.91, 106.77), "1/4": (81.98, 111.74),
+             "1/5": (162.24, 77.70), "1/6": (161.71, 77.94), "2/1": (151.91, 77.81), "3/1": (79.64, 111.56),
+             "4/1": (165.38, 77.79), "5/1": (159.24, 78.39), "6/1": (162.04, 69.68)},
+}
 
 
 def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
@@ -232,6 +240,43 @@ def drl_tuning_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+def _ratio(weights: dict[str, float]) -> tuple[float, str]:
+    return weights["energy"] / weights["delay"], f"{weights['energy']:g}/{weights['delay']:g}"
+
+
+def drl_weights_table(folder: Path) -> str:
+    """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω on its own
+    (folder/*/eval.json, one `ars-dist eval --json` each), next to the paper's PPO-with-DR and DDPG columns."""
+    lines = ["| ω1/ω2 | controller | paper PPO-DR delay/veh (s) | paper DDPG delay/veh (s) | delay/veh (s) "
+             "| paper PPO-DR energy/veh (Wh) | paper DDPG energy/veh (Wh) | energy/veh (Wh) | cut | return "
+             "| train wall (s) |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    rows = []
+    for path in sorted(folder.glob("*/eval.json")):
+        doc = _load(path)
+        ratio, label = _ratio(doc["config"]["mdp"]["weights"])
+        training = path.parent / "training.json"
+        wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
+        for name, res in doc["controllers"].items():
+            rows.append((ratio, name, label, res, wall, len(doc["seeds"])))
+    for _ratio_value, name, label, res, wall, _n in sorted(rows, key=lambda r: (r[0], r[1])):
+        ppo, ddpg = (PAPER_DRL_TABLE3[k].get(label) for k in ("ppo-dr", "ddpg"))
+
+        def paper(v: tuple[float, float] | None, i: int) -> str:
+            return "–" if v is None else f"{v[i]:.2f}"
+
+        lines.append(f"| {label} | {name} | {paper(ppo, 0)} | {paper(ddpg, 0)} | "
+                     f"{_pm(_stats(res, 'delay_per_vehicle_s'))} | {paper(ppo, 1)} | {paper(ddpg, 1)} | "
+                     f"{_pm(_stats(res, 'energy_per_vehicle_wh'))} | {res.get('cut_episodes', 0)} | "
+                     f"{res['return']:.1f} | {'–' if wall is None else f'{wall:.0f}'} |")
+    seeds = {n for *_rest, n in rows}
+    lines += ["", f"Mean ± 95 % CI over the {'/'.join(map(str, sorted(seeds)))} test episodes of one training "
+              "seed; return on the evaluated config's own reward and ω; train wall: the training's one process "
+              "(its validation episodes included), – where the training files live elsewhere (see the eval's "
+              "provenance command)."]
+    return "\n".join(lines)
+
+
 def bench_env_table(path: Path) -> str:
     """`ars-dist bench` on a non-platoon env: throughput on 1 and 2 workers, then the driver's own work
     per iteration as K grows (this env's θ and Humanoid's 17 × 376)."""
@@ -411,7 +456,7 @@ def paper_table(path: Path) -> str:
 KINDS = {"paper": paper_table, "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
-         "bench_env": bench_env_table}
+         "bench_env": bench_env_table, "drl_weights": drl_weights_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
@@ -425,26 +470,6 @@ def blocks(readme: Path) -> list[tuple[str, str, str]]:
     return [(m.group(1), m.group(2), m.group(3)) for m in BLOCK.finditer(readme.read_text())]
 
 
-def publish(sweep_dir: Path, dest: Path) -> None:
-    """Copy a finished sweep's small files into `results/NAME`: tables, provenance, each cell's resolved
-    config, result (with its own provenance) and final policy, report figures (no checkpoints, no MCAP)."""
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in ("results.json", "results.csv", "results.md", "provenance.json"):
-        shutil.copy2(sweep_dir / name, dest / name)
-    prov = _load(dest / "provenance.json")
-    if "cells_wall_s" not in prov:  # written by a version before sweeps summed their cells' walls
-        prov.update(sweep_mod.cells_summary(_load(dest / "results.json")["cells"]))
-        (dest / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
-    for cell in sorted((sweep_dir / "cells").iterdir()):
-        (dest / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
-        for source in (cell / "run" / "config.yaml", cell / "run" / "policy.npz", cell / "result.json"):
-            if source.exists():
-                shutil.copy2(source, dest / "cells" / cell.name / source.name)
-    for png in sorted((sweep_dir / "report").glob("*.png")) if (sweep_dir / "report").is_dir() else []:
-        (dest / "report").mkdir(exist_ok=True)
-        shutil.copy2(png, dest / "report" / png.name)
-
-
 def main(argv: list[str] | None = None) -> int:
     try:
         return _main(list(argv if argv is not None else sys.argv[1:]))
@@ -454,9 +479,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _main(argv: list[str]) -> int:
-    if argv[:1] == ["publish"] and len(argv) == 3:
-        publish(Path(argv[1]), Path(argv[2]))
-        return 0
     write = "--write" in argv
     argv = [a for a in argv if a != "--write"]
     readme = Path((argv or ["README.md"])[0])

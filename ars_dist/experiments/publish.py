@@ -1,0 +1,84 @@
+"""Copy a finished sweep's small files into `results/NAME`, all or nothing.
+
+`python -m ars_dist.experiments.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
+config, result (with its own provenance) and final policy, the report figures — no checkpoints, no MCAP.
+The copy is assembled in a hidden sibling folder and renamed into place, so an interrupted publish leaves
+the previous `results/NAME` as it was (the README's tables are checked against it).
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+import tempfile
+from pathlib import Path
+
+from ars_dist.experiments import sweep as sweep_mod
+
+SWEEP_FILES = ("results.json", "results.csv", "results.md", "provenance.json")
+CELL_FILES = ("run/config.yaml", "run/policy.npz", "result.json")
+
+
+def publish(sweep_dir: Path, dest: Path) -> None:
+    missing = [name for name in SWEEP_FILES if not (sweep_dir / name).is_file()]
+    if missing:
+        raise FileNotFoundError(f"{sweep_dir} is not a finished sweep: no {', '.join(missing)}")
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", dir=dest.parent))
+    try:
+        if dest.is_dir():  # a republish adds and replaces files; what only the earlier one had stays
+            shutil.copytree(dest, staging, dirs_exist_ok=True)
+        _copy(sweep_dir, staging)
+        _swap_in(staging, dest)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+
+
+def _copy(sweep_dir: Path, out: Path) -> None:
+    for name in SWEEP_FILES:
+        shutil.copy2(sweep_dir / name, out / name)
+    prov = json.loads((out / "provenance.json").read_text())
+    if "cells_wall_s" not in prov:  # written by a version before sweeps summed their cells' walls
+        prov.update(sweep_mod.cells_summary(json.loads((out / "results.json").read_text())["cells"]))
+        (out / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
+    for cell in sorted((sweep_dir / "cells").iterdir()):
+        (out / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
+        for source in (cell / name for name in CELL_FILES):
+            if source.exists():
+                shutil.copy2(source, out / "cells" / cell.name / source.name)
+    pngs = sorted((sweep_dir / "report").glob("*.png")) if (sweep_dir / "report").is_dir() else []
+    for png in pngs:
+        (out / "report").mkdir(exist_ok=True)
+        shutil.copy2(png, out / "report" / png.name)
+
+
+def _swap_in(staging: Path, dest: Path) -> None:
+    """Rename the finished copy into place; a previous `dest` is moved aside first and removed last."""
+    staging.chmod(0o755)  # mkdtemp makes it private; a results folder is as readable as its siblings
+    if not dest.exists():
+        staging.rename(dest)
+        return
+    old = dest.with_name(f".{dest.name}.old")
+    shutil.rmtree(old, ignore_errors=True)
+    dest.rename(old)
+    staging.rename(dest)
+    shutil.rmtree(old)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = list(argv if argv is not None else sys.argv[1:])
+    if len(args) != 2:
+        print("usage: python -m ars_dist.experiments.publish SWEEP_DIR results/NAME", file=sys.stderr)
+        return 2
+    try:
+        publish(Path(args[0]), Path(args[1]))
+    except (OSError, ValueError, KeyError) as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
