@@ -226,3 +226,17 @@ def test_k_ablations_baselines_are_the_same_episodes_at_both_commits_its_cells_r
     for controller in ("idm", "glosa"):
         episodes = [without_added(c["controllers"][controller]["episodes"]) for c in cells]
         assert all(e == episodes[0] for e in episodes), controller
+
+
+def test_drl_columns_refuse_an_evaluation_of_another_mdp_than_the_sweeps(tmp_path: Path) -> None:
+    """Table III's DRL columns stand beside ARS only when both were evaluated on the same reward, ω and seeds."""
+    doc = json.loads((REPO / "results" / "table3_drl" / "ppo-w6-1" / "eval.json").read_text())
+    (tmp_path / "w6-1").mkdir()
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    table = results_tables.drl_weights_table(tmp_path, REPO / "results" / "table3" / "results.json")
+    row = next(line for line in table.splitlines() if line.startswith("| 6/1 |"))
+    assert row.split(" | ")[5] == "74.17 ± 9.54"  # ARS's 6/1 delay over its 3 training seeds, beside PPO's
+    doc["config"]["mdp"]["reward"] = "distributed"  # the return of another reward is no paired comparison
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=r"w6-1/eval.json is not evaluated on the MDP and seeds of .*table3/results"):
+        results_tables.drl_weights_table(tmp_path, REPO / "results" / "table3" / "results.json")

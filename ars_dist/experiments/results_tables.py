@@ -15,6 +15,8 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
+import yaml
+
 from ars_dist.experiments import evaluation
 from ars_dist.experiments import sweep as sweep_mod
 from ars_dist.experiments.sweep import paired_vs
@@ -244,36 +246,64 @@ def _ratio(weights: dict[str, float]) -> tuple[float, str]:
     return weights["energy"] / weights["delay"], f"{weights['energy']:g}/{weights['delay']:g}"
 
 
-def drl_weights_table(folder: Path) -> str:
+def _ars_at_weights(sweep: Path) -> dict[str, list[dict[str, Any]]]:
+    """A weights sweep's cells by ω1/ω2 label, each with its stored config's mdp section ('mdp')."""
+    by_label: dict[str, list[dict[str, Any]]] = {}
+    for cell in _load(sweep)["cells"]:
+        config = yaml.safe_load((sweep.parent / "cells" / cell["cell"] / "config.yaml").read_text())
+        by_label.setdefault(_ratio(cell["values"]["mdp.weights"])[1], []).append({**cell, "mdp": config["mdp"]})
+    return by_label
+
+
+def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
     """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω on its own
-    (folder/*/eval.json, one `ars-dist eval --json` each), next to the paper's PPO-with-DR and DDPG columns."""
+    (folder/*/eval.json, one `ars-dist eval --json` each), next to the paper's PPO-with-DR and DDPG columns;
+    with `sweep` (an ARS weights sweep's results.json, same MDP and test seeds), ARS beside it and the paired
+    ARS − baseline return, pooled over ARS's training seeds."""
     lines = ["| ω1/ω2 | controller | paper PPO-DR delay/veh (s) | paper DDPG delay/veh (s) | delay/veh (s) "
-             "| paper PPO-DR energy/veh (Wh) | paper DDPG energy/veh (Wh) | energy/veh (Wh) | cut | return "
-             "| train wall (s) |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             + ("| ARS delay/veh (s) " if sweep else "")
+             + "| paper PPO-DR energy/veh (Wh) | paper DDPG energy/veh (Wh) | energy/veh (Wh) "
+             + ("| ARS energy/veh (Wh) " if sweep else "") + "| cut | return "
+             + ("| ARS − controller return " if sweep else "") + "| train wall (s) |",
+             "|---|---|" + "---:|" * (12 if sweep else 9)]
+    ars = _ars_at_weights(sweep) if sweep else {}
     rows = []
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
         ratio, label = _ratio(doc["config"]["mdp"]["weights"])
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
-        for name, res in doc["controllers"].items():
-            rows.append((ratio, name, label, res, wall, len(doc["seeds"])))
-    for _ratio_value, name, label, res, wall, _n in sorted(rows, key=lambda r: (r[0], r[1])):
+        for cell in ars.get(label, []):
+            if cell["mdp"] != doc["config"]["mdp"] or cell["seeds"] != doc["seeds"]:
+                raise ValueError(f"{path} is not evaluated on the MDP and seeds of {sweep}'s cell {cell['cell']}")
+        rows += [(ratio, name, label, res, wall, doc["seeds"]) for name, res in doc["controllers"].items()]
+    for _, name, label, res, wall, _seeds in sorted(rows, key=lambda r: (r[0], r[1])):
         ppo, ddpg = (PAPER_DRL_TABLE3[k].get(label) for k in ("ppo-dr", "ddpg"))
 
         def paper(v: tuple[float, float] | None, i: int) -> str:
             return "–" if v is None else f"{v[i]:.2f}"
 
+        cells = ars.get(label, [])
+        ctl = [c["controllers"] for c in cells]
+        beside = {k: f" {_pm(_over_seeds(ctl, 'ars', k))} |" if sweep else ""
+                  for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh")}
+        paired = ""
+        if sweep:
+            d = paired_vs([{"controllers": {"ars": c["ars"], name: res}} for c in ctl], "ars", name)
+            paired = f" {evaluation.signed(d[f'ars_minus_{name}_return'], d[f'ars_minus_{name}_return_ci95'])} |"
         lines.append(f"| {label} | {name} | {paper(ppo, 0)} | {paper(ddpg, 0)} | "
-                     f"{_pm(_stats(res, 'delay_per_vehicle_s'))} | {paper(ppo, 1)} | {paper(ddpg, 1)} | "
-                     f"{_pm(_stats(res, 'energy_per_vehicle_wh'))} | {res.get('cut_episodes', 0)} | "
-                     f"{res['return']:.1f} | {'–' if wall is None else f'{wall:.0f}'} |")
-    seeds = {n for *_rest, n in rows}
-    lines += ["", f"Mean ± 95 % CI over the {'/'.join(map(str, sorted(seeds)))} test episodes of one training "
-              "seed; return on the evaluated config's own reward and ω; train wall: the training's one process "
-              "(its validation episodes included), – where the training files live elsewhere (see the eval's "
-              "provenance command)."]
+                     f"{_pm(_stats(res, 'delay_per_vehicle_s'))} |{beside['delay_per_vehicle_s']} {paper(ppo, 1)} | "
+                     f"{paper(ddpg, 1)} | {_pm(_stats(res, 'energy_per_vehicle_wh'))} |"
+                     f"{beside['energy_per_vehicle_wh']} {res.get('cut_episodes', 0)} | {res['return']:.1f} |{paired} "
+                     f"{'–' if wall is None else f'{wall:.0f}'} |")
+    counts = sorted({len(seeds) for *_rest, seeds in rows})
+    lines += ["", f"Mean ± 95 % CI over the {'/'.join(map(str, counts))} test episodes of one training seed; "
+              "return on the evaluated config's own reward and ω"
+              + ("; ARS: mean ± 95 % CI over its training seeds (each the mean of its test episodes); "
+                 "ARS − controller: paired per test seed, pooled over ARS's training seeds (mean ± 95 % CI)"
+                 if sweep else "")
+              + "; train wall: the training's one process (its validation episodes included), – where the "
+              "training files live elsewhere (see the eval's provenance command)."]
     return "\n".join(lines)
 
 
@@ -460,9 +490,10 @@ KINDS = {"paper": paper_table, "contexts": contexts_table, "bench": bench_table,
 
 
 def render(kind: str, path: str, root: Path) -> str:
+    """The table of kind `kind` from `path` (comma-separated for a kind that reads more than one file)."""
     if kind not in KINDS:
         raise ValueError(f"unknown results table kind '{kind}' (choose from {', '.join(KINDS)})")
-    return KINDS[kind](root / path)
+    return KINDS[kind](*(root / p for p in path.split(",")))
 
 
 def blocks(readme: Path) -> list[tuple[str, str, str]]:
