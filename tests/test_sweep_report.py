@@ -129,6 +129,8 @@ def test_a_baseline_evaluated_at_each_weight_is_a_series_against_the_weights(tmp
     assert series[0][1]["mean"] == pytest.approx(stats["mean"], rel=1e-12)  # 71.98694524495677 s, its 25 episodes
     assert series[1][1]["ci95"] == pytest.approx(stats["ci95"], rel=1e-12)
     assert report.evaluated_at_weights(folder, "ddpg") == []
+    report.weight_curves(cells, ["ppo"], tmp_path / "weights.png")  # the baseline's own line, Fig. 10's size
+    assert _png_size(tmp_path / "weights.png") == (1100, 420)
 
 
 def test_smoothing_is_the_papers() -> None:

@@ -246,6 +246,10 @@ def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Pat
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     ticks: list[float] = []
+    # IDM grey and GLOSA orange as in every figure; the learned controllers take the other tab10 colours,
+    # so a fourth line never repeats GLOSA's.
+    learned = iter(["#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"])
+    colours = {c: {"idm": "#7f7f7f", "glosa": "#ff7f0e"}.get(c) or next(learned) for c in controllers}
     for ax, key, label in ((axes[0], "delay_per_vehicle_s", "delay per vehicle (s)"),
                            (axes[1], "energy_per_vehicle_wh", "energy per vehicle (Wh)")):
         for c in controllers:
@@ -253,8 +257,7 @@ def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Pat
             x = np.array([r for r, _ in series])
             mean = np.array([s["mean"] for _, s in series], dtype=float)
             ci = np.array([s["ci95"] or 0.0 for _, s in series], dtype=float)
-            colour = {"idm": "#7f7f7f", "glosa": "#ff7f0e"}.get(c)
-            (line,) = ax.plot(x, mean, marker="o", ms=3, lw=1.3, label=c, color=colour)
+            (line,) = ax.plot(x, mean, marker="o", ms=3, lw=1.3, label=c, color=colours[c])
             ax.fill_between(x, mean - ci, mean + ci, alpha=0.2, color=line.get_color())
             ticks = sorted(set(ticks) | set(x.tolist()))
         ax.set_xscale("log")
