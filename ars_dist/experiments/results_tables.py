@@ -17,6 +17,7 @@ from typing import Any
 
 import yaml
 
+from ars_dist.config import from_dict
 from ars_dist.experiments import evaluation
 from ars_dist.experiments import sweep as sweep_mod
 from ars_dist.experiments.sweep import paired_vs
@@ -251,8 +252,14 @@ def _ars_at_weights(sweep: Path) -> dict[str, list[dict[str, Any]]]:
     by_label: dict[str, list[dict[str, Any]]] = {}
     for cell in _load(sweep)["cells"]:
         config = yaml.safe_load((sweep.parent / "cells" / cell["cell"] / "config.yaml").read_text())
-        by_label.setdefault(_ratio(cell["values"]["mdp.weights"])[1], []).append({**cell, "mdp": config["mdp"]})
+        by_label.setdefault(_ratio(cell["values"]["mdp.weights"])[1], []).append({**cell, "mdp": _reward_of(config)})
     return by_label
+
+
+def _reward_of(config: dict[str, Any]) -> Any:
+    """The MDP a return is measured in: the config's mdp section resolved (defaults filled in, so a config
+    written before a key existed compares equal), without the policy's base controller (not the reward's)."""
+    return from_dict(config).mdp.model_copy(update={"base_controller": "none"})
 
 
 def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
@@ -274,7 +281,7 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
         for cell in ars.get(label, []):
-            if cell["mdp"] != doc["config"]["mdp"] or cell["seeds"] != doc["seeds"]:
+            if cell["mdp"] != _reward_of(doc["config"]) or cell["seeds"] != doc["seeds"]:
                 raise ValueError(f"{path} is not evaluated on the MDP and seeds of {sweep}'s cell {cell['cell']}")
         rows += [(ratio, name, label, res, wall, doc["seeds"]) for name, res in doc["controllers"].items()]
     for _, name, label, res, wall, _seeds in sorted(rows, key=lambda r: (r[0], r[1])):
