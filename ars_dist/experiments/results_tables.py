@@ -244,6 +244,7 @@ def drl_tuning_table(folder: Path) -> str:
 
 
 def _ratio(weights: dict[str, float]) -> tuple[float, str]:
+    """ω1/ω2 as a number (to sort by) and as the paper's label ("6/1")."""
     return weights["energy"] / weights["delay"], f"{weights['energy']:g}/{weights['delay']:g}"
 
 
@@ -435,8 +436,7 @@ def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
     (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
     if set(point) == {"mdp.weights"}:
-        w = point["mdp.weights"]
-        label = f"{w['energy']:g}/{w['delay']:g}"
+        label = _ratio(point["mdp.weights"])[1]
         return label, PAPER_ARS_TABLE3.get(label)
     if set(point) == {"mdp.reward"}:
         return str(point["mdp.reward"]), PAPER_ARS_TABLE2.get(point["mdp.reward"])
