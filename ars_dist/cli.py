@@ -511,10 +511,17 @@ def _compare_folders(items: list[str], target: Path, is_sweep: bool) -> dict[str
             raise BadInput(f"--compare expects LABEL=DIR with DIR/curve.jsonl (a drl_baseline run), got '{item}'")
         compare[label] = Path(folder)
     if compare and is_sweep:
+        from ars_dist.experiments import report
+
         cells = json.loads((target / "results.json").read_text())["cells"]
         if not all("mdp.weights" in c.get("values", {}) for c in cells):
             raise BadInput(f"--compare beside a sweep draws against the weights: {target} is not a sweep over "
                            "mdp.weights")
+        for label, evals in compare.items():
+            try:  # a line beside the sweep's must be the same episodes: its MDP and seeds at each ω
+                report.evaluated_at_weights(evals, label, target)
+            except ValueError as err:
+                raise BadInput(f"--compare {label}={evals}: {err}") from None
     return compare
 
 

@@ -240,3 +240,23 @@ def test_drl_columns_refuse_an_evaluation_of_another_mdp_than_the_sweeps(tmp_pat
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     with pytest.raises(ValueError, match=r"w6-1/eval.json is not evaluated on the MDP and seeds of .*table3/results"):
         results_tables.drl_weights_table(tmp_path, REPO / "results" / "table3" / "results.json")
+
+
+def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) -> None:
+    """Fig. 10 draws a baseline beside ARS only when each ω's evaluation has the sweep's MDP and test seeds."""
+    from ars_dist.experiments import report
+
+    sweep = REPO / "results" / "table3"
+    cells = report.evaluated_at_weights(REPO / "results" / "table3_drl", "ppo-dr", sweep)
+    assert len(cells) == 11  # the committed PPO-DR column: one evaluation per ω of the sweep
+    doc = json.loads((REPO / "results" / "table3_drl" / "ppo-w6-1" / "eval.json").read_text())
+    doc["seeds"] = doc["seeds"][1:] + [doc["seeds"][0] + 1000]  # other test seeds: not the same episodes
+    (tmp_path / "w6-1").mkdir()
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    assert len(report.evaluated_at_weights(tmp_path, "ppo-dr")) == 1  # on its own, it is a line
+    with pytest.raises(ValueError, match=r"w6-1/eval.json is not evaluated on the MDP and seeds of .*table3"):
+        report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)
+    doc["config"]["mdp"]["weights"] = {"energy": 7.0, "delay": 1.0}
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=r"is evaluated at ω 7/1, where .*table3/results.json has no cell"):
+        report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist.experiments import evaluation
+from ars_dist.experiments import evaluation, sweep
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, RunDir, load_snapshot
 
@@ -224,13 +224,18 @@ def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> lis
     return [(ratio, evaluation.spread(v)) for ratio, v in sorted(pooled.items()) if v]
 
 
-def evaluated_at_weights(folder: Path, label: str) -> list[dict[str, Any]]:
+def evaluated_at_weights(folder: Path, label: str, sweep_dir: Path | None = None) -> list[dict[str, Any]]:
     """A baseline trained and evaluated at each ω on its own (`ars-dist eval --json` into folder/*/eval.json,
-    its controller named `label`), as sweep-shaped cells for `weight_series`."""
+    its controller named `label`), as sweep-shaped cells for `weight_series`. With `sweep_dir`, each must be
+    evaluated on the sweep's MDP and seeds at its ω (ValueError otherwise): a line beside the sweep's compares
+    the same episodes."""
+    by_label = sweep.cells_by_weights(sweep_dir / "results.json") if sweep_dir else {}
     cells = []
     for path in sorted(folder.glob("*/eval.json")):
         doc = json.loads(path.read_text())
         if label in doc.get("controllers", {}):
+            if sweep_dir:
+                sweep.check_beside_sweep(path, doc, by_label, sweep_dir / "results.json")
             cells.append({"values": {"mdp.weights": doc["config"]["mdp"]["weights"]},
                           "controllers": {label: doc["controllers"][label]}})
     return cells
@@ -383,7 +388,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
     distributions(groups, controllers, out / "distributions.png")
     by_weights = all("mdp.weights" in c["values"] for c in doc["cells"])
     if by_weights:
-        extra = {label: evaluated_at_weights(folder, label) for label, folder in (compare or {}).items()}
+        extra = {label: evaluated_at_weights(folder, label, sweep_dir) for label, folder in (compare or {}).items()}
         weight_curves(doc["cells"] + [c for cells in extra.values() for c in cells], controllers + list(extra),
                       out / "weights.png")
     # Time–space: the first training seed of up to three groups (first, middle, last), each next to IDM

@@ -17,7 +17,6 @@ from typing import Any
 
 import yaml
 
-from ars_dist.config import from_dict
 from ars_dist.experiments import evaluation
 from ars_dist.experiments import sweep as sweep_mod
 from ars_dist.experiments.sweep import paired_vs
@@ -243,26 +242,6 @@ def drl_tuning_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
-def _ratio(weights: dict[str, float]) -> tuple[float, str]:
-    """ω1/ω2 as a number (to sort by) and as the paper's label ("6/1")."""
-    return weights["energy"] / weights["delay"], f"{weights['energy']:g}/{weights['delay']:g}"
-
-
-def _ars_at_weights(sweep: Path) -> dict[str, list[dict[str, Any]]]:
-    """A weights sweep's cells by ω1/ω2 label, each with its stored config's mdp section ('mdp')."""
-    by_label: dict[str, list[dict[str, Any]]] = {}
-    for cell in _load(sweep)["cells"]:
-        config = yaml.safe_load((sweep.parent / "cells" / cell["cell"] / "config.yaml").read_text())
-        by_label.setdefault(_ratio(cell["values"]["mdp.weights"])[1], []).append({**cell, "mdp": _reward_of(config)})
-    return by_label
-
-
-def _reward_of(config: dict[str, Any]) -> Any:
-    """The MDP a return is measured in: the config's mdp section resolved (defaults filled in, so a config
-    written before a key existed compares equal), without the policy's base controller (not the reward's)."""
-    return from_dict(config).mdp.model_copy(update={"base_controller": "none"})
-
-
 def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
     """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω on its own
     (folder/*/eval.json, one `ars-dist eval --json` each), next to the paper's PPO-with-DR and DDPG columns;
@@ -274,16 +253,15 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
              + ("| ARS energy/veh (Wh) " if sweep else "") + "| cut | return "
              + ("| ARS − controller return " if sweep else "") + "| train wall (s) |",
              "|---|---|" + "---:|" * (12 if sweep else 9)]
-    ars = _ars_at_weights(sweep) if sweep else {}
+    ars = sweep_mod.cells_by_weights(sweep) if sweep else {}
     rows = []
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
-        ratio, label = _ratio(doc["config"]["mdp"]["weights"])
+        ratio, label = sweep_mod.weights_label(doc["config"]["mdp"]["weights"])
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
-        for cell in ars.get(label, []):
-            if cell["mdp"] != _reward_of(doc["config"]) or cell["seeds"] != doc["seeds"]:
-                raise ValueError(f"{path} is not evaluated on the MDP and seeds of {sweep}'s cell {cell['cell']}")
+        if sweep:
+            sweep_mod.check_beside_sweep(path, doc, ars, sweep)
         rows += [(ratio, name, label, res, wall, doc["seeds"]) for name, res in doc["controllers"].items()]
     for _, name, label, res, wall, _seeds in sorted(rows, key=lambda r: (r[0], r[1])):
         ppo, ddpg = (PAPER_DRL_TABLE3[k].get(label) for k in ("ppo-dr", "ddpg"))
@@ -352,8 +330,6 @@ def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int 
 def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1) -> str:
     """Mania et al.'s Table 1 rows from one sweep folder per task under `folder` (seeds on the grid):
     episodes to the threshold per training seed, the final policy's return on the test seeds, wall time."""
-    import yaml
-
     lines = ["| task | threshold | paper: episodes (V2-t) | episodes to threshold, per seed | seeds reaching it "
              "| episodes trained | final return (test seeds, mean over seeds ± 95 % CI) | train wall per seed (s) |",
              "|---|---:|---:|---|---:|---:|---:|---:|"]
@@ -436,7 +412,7 @@ def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
     (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
     if set(point) == {"mdp.weights"}:
-        label = _ratio(point["mdp.weights"])[1]
+        label = sweep_mod.weights_label(point["mdp.weights"])[1]
         return label, PAPER_ARS_TABLE3.get(label)
     if set(point) == {"mdp.reward"}:
         return str(point["mdp.reward"]), PAPER_ARS_TABLE2.get(point["mdp.reward"])

@@ -25,7 +25,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from pydantic import Field as PydanticField
 
-from ars_dist.config import NAME_PATTERN, Config, ConfigError, Controller, load, read_yaml
+from ars_dist.config import NAME_PATTERN, Config, ConfigError, Controller, from_dict, load, read_yaml
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
@@ -371,6 +371,41 @@ def paired_vs(members: list[dict[str, Any]], a: str, b: str) -> dict[str, float 
         st = evaluation.spread(values)
         out[f"{a}_minus_{b}_{key}"], out[f"{a}_minus_{b}_{key}_ci95"] = st["mean"], st["ci95"]
     return out
+
+
+def weights_label(weights: dict[str, float]) -> tuple[float, str]:
+    """ω1/ω2 as a number (to sort by) and as the paper's label ("6/1")."""
+    return weights["energy"] / weights["delay"], f"{weights['energy']:g}/{weights['delay']:g}"
+
+
+def measured_mdp(config: dict[str, Any]) -> Any:
+    """The MDP a return is measured in: the config's mdp section resolved (defaults filled in, so a config
+    written before a key existed compares equal), without the policy's base controller (not the reward's)."""
+    return from_dict(config).mdp.model_copy(update={"base_controller": "none"})
+
+
+def cells_by_weights(results_json: Path) -> dict[str, list[dict[str, Any]]]:
+    """A finished weights sweep's cells by ω1/ω2 label, each with its stored config's measured MDP ('mdp')."""
+    by_label: dict[str, list[dict[str, Any]]] = {}
+    for cell in json.loads(results_json.read_text())["cells"]:
+        config = yaml.safe_load((results_json.parent / "cells" / cell["cell"] / CONFIG_FILE).read_text())
+        by_label.setdefault(weights_label(cell["values"]["mdp.weights"])[1], []).append(
+            {**cell, "mdp": measured_mdp(config)})
+    return by_label
+
+
+def check_beside_sweep(path: Path, doc: dict[str, Any], by_label: dict[str, list[dict[str, Any]]],
+                       sweep: Path) -> None:
+    """An `ars-dist eval --json` document (read from `path`) stands beside a weights sweep only if the
+    sweep has cells at its ω, evaluated on the same measured MDP and seeds: else ValueError."""
+    label = weights_label(doc["config"]["mdp"]["weights"])[1]
+    cells = by_label.get(label)
+    if not cells:
+        raise ValueError(f"{path} is evaluated at ω {label}, where {sweep} has no cell")
+    mdp = measured_mdp(doc["config"])
+    for cell in cells:
+        if cell["mdp"] != mdp or cell["seeds"] != doc["seeds"]:
+            raise ValueError(f"{path} is not evaluated on the MDP and seeds of {sweep}'s cell {cell['cell']}")
 
 
 def write_tables(sweep: Sweep, results: list[dict[str, Any]], out: Path) -> list[dict[str, Any]]:
