@@ -97,3 +97,43 @@ def test_policy_normalises_and_zeroes_constant_dimensions() -> None:
     np.testing.assert_array_equal(normalise(x, mean, std), [2.0, 0.0, -1.0])
     policy = LinearPolicy(np.array([1.0, 50.0, 3.0]), mean, std)
     assert policy(x) == pytest.approx(2.0 - 3.0, rel=1e-15)
+
+
+_POLICY_MATH = """
+import hashlib, numpy as np
+from ars_dist.algo import ars
+from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
+from ars_dist.algo.policy import LinearPolicy
+rng = np.random.default_rng(7)
+h = hashlib.sha256()
+for p in (5, 11, 40):
+    theta, mean, std = rng.standard_normal(p), rng.standard_normal(p), rng.random(p) + 0.1
+    h.update(np.float64(LinearPolicy(theta, mean, std)(rng.standard_normal(p))).tobytes())
+    h.update(LinearPolicy(rng.standard_normal((3, p)), mean, std)(rng.standard_normal(p)).tobytes())
+    h.update(LinearPolicy(theta, mean, std)(rng.standard_normal((4, p))).tobytes())
+    step = ars.ars_step(theta, rng.standard_normal((32, p)), rng.standard_normal(32), rng.standard_normal(32), 16, 0.02)
+    h.update(step.theta.tobytes() + np.float64(step.step_norm).tobytes())
+    spec = MLPSpec(weights=(rng.standard_normal((64, p)), rng.standard_normal((1, 64))),
+                   biases=(rng.standard_normal(64), rng.standard_normal(1)), activation="tanh",
+                   obs_mean=mean, obs_std=std, obs_clip=10.0, observation_names=tuple(map(str, range(p))), label="mlp")
+    h.update(np.float64(MLPPolicy(spec)(rng.standard_normal(p))).tobytes())
+print(h.hexdigest())
+"""
+
+
+def test_policy_and_update_arithmetic_do_not_depend_on_the_cpus_kernels() -> None:
+    """θ bit for bit on any CPU: the actions, the update and the MLP forward pass come out the same when
+    OpenBLAS and numpy pick other kernels (as on a CPU with other vector units), which `@` does not."""
+    import os
+    import subprocess
+    import sys
+
+    def run(**env: str) -> str:
+        out = subprocess.run([sys.executable, "-c", _POLICY_MATH], env={**os.environ, **env}, check=True,
+                             capture_output=True, text=True, timeout=120)
+        return out.stdout.strip()
+
+    here = run()
+    assert len(here) == 64
+    assert run(OPENBLAS_CORETYPE="Sandybridge", NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR") == here
+    assert run(OPENBLAS_CORETYPE="Prescott") == here

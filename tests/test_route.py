@@ -200,7 +200,7 @@ def test_the_paper_pattern_keeps_its_theta_and_two_cavs_train(ray_local, tmp_pat
     try:
         state = train(paper, pool, RunDir.create(tmp_path / "paper", paper))
         # the quickstart's 3-iteration θ without a pattern (README "Determinism"; 1 and 2 workers)
-        assert theta_sha256(state.theta) == "8d493075fddeace00b1d65212a4323ceb7fa90653600980f563d50b52a0b5988"
+        assert theta_sha256(state.theta) == "34698aa0e65e88e43b5cf77b18c475ecc93061ed3101370dd61a2e69a840e6f7"
         shared = train(two, pool, RunDir.create(tmp_path / "two", two))
         # the two-CAV platoon evaluated as a sweep does: the policy and the baselines driving every CAV
         from ars_dist.experiments import evaluation

@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ars_dist.algo import fixed_order
+
 _DIRECTION_STREAM = 0x5EED_D1
 _ENV_STREAM = 0x5EED_E2
 # The default training range (config `seeds.train`): disjoint from the validation and test ranges.
@@ -62,5 +64,6 @@ def ars_step(
     # Equal returns give σ_R = 0 and r+ − r− = 0: any positive scale leaves θ unchanged, without NaN.
     scale = sigma_r if np.isfinite(sigma_r) and sigma_r > 1e-12 else 1.0
     flat = deltas.reshape(len(deltas), -1)
-    step = ((step_size / (b * scale)) * ((r_plus[kept] - r_minus[kept]) @ flat[kept])).reshape(theta.shape)
-    return Update(theta + step, kept, sigma_r, float(np.linalg.norm(step)))
+    summed = fixed_order.weighted_rows(r_plus[kept] - r_minus[kept], flat[kept])  # the same on every CPU
+    step = ((step_size / (b * scale)) * summed).reshape(theta.shape)
+    return Update(theta + step, kept, sigma_r, fixed_order.norm(step))

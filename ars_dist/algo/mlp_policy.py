@@ -23,6 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ars_dist.algo import fixed_order
+
 FORMAT = "ars-dist-mlp-v1"
 ACTIVATIONS = ("tanh", "relu")
 OUTPUTS = ("linear", "tanh")
@@ -114,7 +116,7 @@ class MLPPolicy:
 
     def __init__(self, spec: MLPSpec):
         self.spec = spec
-        self._act = np.tanh if spec.activation == "tanh" else (lambda z: np.maximum(z, 0.0))
+        self._act = fixed_order.tanh if spec.activation == "tanh" else (lambda z: np.maximum(z, 0.0))
 
     def __call__(self, x: np.ndarray) -> float:
         s = self.spec
@@ -123,7 +125,7 @@ class MLPPolicy:
             z = np.clip(z, -s.obs_clip, s.obs_clip)
         last = len(s.weights) - 1
         for i, (w, b) in enumerate(zip(s.weights, s.biases, strict=True)):
-            z = w @ z + b
+            z = fixed_order.dot(w, z) + b
             if i < last:
                 z = self._act(z)
         a = float(z[0])

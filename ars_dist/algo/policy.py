@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from ars_dist.algo import fixed_order
 from ars_dist.algo.running_stats import MIN_STD
 
 
@@ -31,11 +32,11 @@ class LinearPolicy:
     def __call__(self, x: np.ndarray) -> Any:
         if self._scaled.ndim == 1:
             if np.ndim(x) == 2:  # one state per agent sharing θ (several CAVs in a platoon): one action each
-                shared = (np.asarray(x, dtype=np.float64) - self.mean) @ self._scaled
+                shared = fixed_order.dot(np.asarray(x, dtype=np.float64) - self.mean, self._scaled)
                 return np.where(np.isfinite(shared), shared, -np.inf)
-            a = float(self._scaled @ (np.asarray(x) - self.mean))
+            a = float(fixed_order.dot(self._scaled, np.asarray(x, dtype=np.float64) - self.mean))
             return a if math.isfinite(a) else -math.inf
-        actions = self._scaled @ (np.asarray(x, dtype=np.float64) - self.mean)
+        actions = fixed_order.dot(self._scaled, np.asarray(x, dtype=np.float64) - self.mean)
         return np.where(np.isfinite(actions), actions, -np.inf)
 
 
