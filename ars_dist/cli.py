@@ -549,7 +549,7 @@ def cmd_report(args: argparse.Namespace) -> int:
             raise BadInput(f"{target / 'results.json'} is not a sweep's results file") from None
         if not cells:
             raise BadInput(f"{target / 'results.json'} lists no cells")
-        configs = [run_files.load_snapshot(target / "cells" / c / "run").config for c in cells]
+        configs = [run_files.load_snapshot(report.cell_policy(target, c)).config for c in cells]
     else:
         configs = [run_files.load_snapshot(target).config]  # a clear error for a path that is neither
     for c in configs:

@@ -106,6 +106,30 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
     assert proc.returncode == 2 and f"{out} is not a sweep over mdp.weights" in proc.stderr
 
 
+def test_report_on_a_published_sweep_redraws_what_its_files_hold(tiny_sweep, tmp_path: Path) -> None:
+    """results/NAME keeps each cell's policy but no run directory: the report draws the figures again from
+    the published files, the same bytes as from the sweep's own folder, and keeps its training curves."""
+    from ars_dist.experiments import publish
+
+    sw, out, pool = tiny_sweep
+    if not (out / "results.json").exists():
+        sweep.run(sw, pool, out)
+    report.report_sweep(out, pool)
+    if not (out / "provenance.json").exists():
+        (out / "provenance.json").write_text("{}")  # the CLI's; not what is checked here
+    published = tmp_path / "results" / "tiny"
+    publish.publish(out, published)
+    assert not (published / "cells" / "seed=0" / "run").exists()
+    training = (published / "report" / "training.png").read_bytes()
+    page = report.report_sweep(published, pool) / "README.md"
+    assert (published / "report" / "training.png").read_bytes() == training  # not redrawn: no metrics
+    for name in ("grid.png", "distributions.png", "timespace.png"):
+        assert (published / "report" / name).read_bytes() == (out / "report" / name).read_bytes(), name
+    assert "](training.png)" in page.read_text()
+    (published / "report" / "training.png").unlink()  # a published sweep without them: no such section
+    assert "](training.png)" not in report.report_sweep(published, pool).joinpath("README.md").read_text()
+
+
 def _evals_at_weights(folder: Path, weights: list[tuple[float, float]]) -> Path:
     """results/drl_test/eval.json's PPO row as if evaluated at each ω (only the config's weights changed)."""
     doc = json.loads((Path(__file__).resolve().parents[1] / "results" / "drl_test" / "eval.json").read_text())

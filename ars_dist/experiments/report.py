@@ -15,7 +15,7 @@ import numpy as np
 
 from ars_dist.experiments import evaluation, sweep
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, RunDir, load_snapshot
+from ars_dist.store.run_files import METRICS_FILE, POLICY_FILE, PolicySnapshot, RunDir, load_snapshot
 
 SMOOTHING = 0.8  # the paper's R_k ← 0.8 R_{k−1} + 0.2 R_k
 FIG_DPI = 100
@@ -363,6 +363,12 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict
     return out
 
 
+def cell_policy(sweep_dir: Path, cell: str) -> Path:
+    """A sweep cell's policy: its run directory in the sweep's own folder, its policy.npz once published."""
+    run = sweep_dir / "cells" / cell / "run"
+    return run if run.is_dir() else sweep_dir / "cells" / cell / POLICY_FILE
+
+
 def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | None = None) -> Path:
     """Figures and page for a sweep; the episodes it needs run on `pool` (the caller owns it). `compare`:
     baselines evaluated at the sweep's ω on their own (label → folder of */eval.json), drawn beside the
@@ -374,13 +380,18 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
     for cell in doc["cells"]:
         key = ", ".join(f"{k.split('.')[-1]}={_value(v)}" for k, v in cell["values"].items() if k != "seed")
         groups.setdefault(key or doc["sweep"], []).append(cell)
-    training_curves({k: [sweep_dir / "cells" / c["cell"] / "run" for c in cells] for k, cells in groups.items()},
-                    out / "training.png")
+    runs = {k: [sweep_dir / "cells" / c["cell"] / "run" for c in cells] for k, cells in groups.items()}
+    if all(run.is_dir() for group in runs.values() for run in group):
+        training_curves(runs, out / "training.png")
+    # else a published sweep (results/NAME keeps no run directories, so no per-iteration metrics): its
+    # training curves are the figure published with it, left as it is
+    curves = (["## Training curves (seeds overlaid)", "", "![training curves](training.png)", ""]
+              if (out / "training.png").is_file() else [])
     table = (sweep_dir / "results.md").read_text().split("\n", 2)[-1]
-    first = load_snapshot(sweep_dir / "cells" / doc["cells"][0]["cell"] / "run")
+    first = load_snapshot(cell_policy(sweep_dir, doc["cells"][0]["cell"]))
     if not first.config.workers.runs_platoon:  # no vehicles: the table and the training curves
         lines = [f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
-                 "## Training curves (seeds overlaid)", "", "![training curves](training.png)", ""]
+                 *curves]
         (out / "README.md").write_text("\n".join(lines))
         return out
     controllers = [c for c in ("ars", "idm", "glosa") if any(f"{c}_energy_wh" in r for r in doc["rows"])]
@@ -397,14 +408,13 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
     picked = [names[i] for i in sorted({0, len(names) // 2, len(names) - 1})]
     rows, seed = [], None
     for name in picked:
-        snap = load_snapshot(sweep_dir / "cells" / groups[name][0]["cell"] / "run")
+        snap = load_snapshot(cell_policy(sweep_dir, groups[name][0]["cell"]))
         seed = snap.config.seeds.test[0]
         episodes = _trajectories(pool, snap, seed)
         rows.append({f"ARS {name}".strip(): episodes["ars"], "IDM": episodes["idm"]})
     time_space(rows, snap.config.scenario.lane_length, out / "timespace.png")
     lines = [
-        f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
-        "## Training curves (seeds overlaid)", "", "![training curves](training.png)", "",
+        f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "", *curves,
         "## Controllers per grid point", "", "![controllers per grid point](grid.png)", "",
         "## Distributions over the evaluation episodes", "", "![distributions](distributions.png)", "",
         *(["## Delay and energy against the weights", "",
