@@ -137,6 +137,12 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path, capsys: py
         publish.publish(sweep, dest)
     assert {str(p.relative_to(dest)): p.read_bytes() for p in dest.rglob("*") if p.is_file()} == before
     assert sorted(p.name for p in dest.parent.iterdir()) == ["s"]  # no staging folder left beside it
+    # a republish that succeeds swaps the folders in one step: no moment without results/s, nothing left
+    (sweep / "cells" / "seed=0" / "result.json").rmdir()
+    (sweep / "cells" / "seed=0" / "result.json").write_text("{}")
+    publish.publish(sweep, dest)
+    assert (dest / "results.md").read_text() == "changed"
+    assert sorted(p.name for p in dest.parent.iterdir()) == ["s"]
     # a folder that is no finished sweep: a one-line error naming what is missing, exit 2, nothing written
     assert publish.main([str(tmp_path / "nothing"), str(tmp_path / "results" / "t")]) == 2
     assert not (tmp_path / "results" / "t").exists()
@@ -260,3 +266,15 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     with pytest.raises(ValueError, match=r"is evaluated at ω 7/1, where .*table3/results.json has no cell"):
         report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)
+
+
+def test_exchange_swaps_two_folders_in_one_step(tmp_path: Path) -> None:
+    (tmp_path / "a").mkdir()
+    (tmp_path / "a" / "x").write_text("old")
+    (tmp_path / "b").mkdir()
+    (tmp_path / "b" / "y").write_text("new")
+    assert publish.exchange(tmp_path / "b", tmp_path / "a")  # Linux, a filesystem that offers it
+    assert [p.name for p in (tmp_path / "a").iterdir()] == ["y"]
+    assert [p.name for p in (tmp_path / "b").iterdir()] == ["x"]
+    with pytest.raises(OSError, match=r"cannot put .*/nothing in place of .*/a: No such file or directory"):
+        publish.exchange(tmp_path / "nothing", tmp_path / "a")

@@ -2,13 +2,17 @@
 
 `python -m ars_dist.experiments.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
 config, result (with its own provenance) and final policy, the report figures — no checkpoints, no MCAP.
-The copy is assembled in a hidden sibling folder and renamed into place, so an interrupted publish leaves
-the previous `results/NAME` as it was (the README's tables are checked against it).
+The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
+an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
+against it).
 """
 
 from __future__ import annotations
 
+import ctypes
+import errno
 import json
+import os
 import shutil
 import sys
 import tempfile
@@ -55,16 +59,38 @@ def _copy(sweep_dir: Path, out: Path) -> None:
 
 
 def _swap_in(staging: Path, dest: Path) -> None:
-    """Rename the finished copy into place; a previous `dest` is moved aside first and removed last."""
+    """Put the finished copy in place of `dest`: one atomic exchange where the kernel offers it, so a
+    crash leaves either the old or the new folder at `dest`, never neither."""
     staging.chmod(0o755)  # mkdtemp makes it private; a results folder is as readable as its siblings
     if not dest.exists():
         staging.rename(dest)
         return
-    old = dest.with_name(f".{dest.name}.old")
+    if exchange(staging, dest):
+        shutil.rmtree(staging)  # now the previous copy
+        return
+    old = dest.with_name(f".{dest.name}.old")  # no exchange (not Linux, or the filesystem refuses it)
     shutil.rmtree(old, ignore_errors=True)
     dest.rename(old)
     staging.rename(dest)
     shutil.rmtree(old)
+
+
+def exchange(a: Path, b: Path) -> bool:
+    """Swap two paths in one step (Linux renameat2 with RENAME_EXCHANGE); False where that is not offered."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):  # a C library without it (glibc < 2.28)
+        return False
+    at_fdcwd, rename_exchange = -100, 2
+    if renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0:
+        return True
+    err = ctypes.get_errno()
+    if err in (errno.EINVAL, errno.ENOSYS, errno.EOPNOTSUPP):  # the filesystem or kernel cannot exchange
+        return False
+    raise OSError(err, f"cannot put {a} in place of {b}: {os.strerror(err)}")
 
 
 def main(argv: list[str] | None = None) -> int:
