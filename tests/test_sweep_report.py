@@ -154,6 +154,8 @@ def test_a_baseline_evaluated_at_each_weight_is_a_series_against_the_weights(tmp
     assert series[1][1]["ci95"] == pytest.approx(stats["ci95"], rel=1e-12)
     assert report.evaluated_at_weights(folder, "ddpg") == []
     report.weight_curves(cells, ["ppo"], tmp_path / "weights.png")  # the baseline's own line, Fig. 10's size
+    mean, ci = report.weight_line(cells, "ppo", "delay_per_vehicle_s", [0.5, 1.0, 6.0])  # not run at 1/1: a gap
+    assert mean[0] == series[0][1]["mean"] and np.isnan(mean[1]) and np.isnan(ci[1]) and ci[2] == series[1][1]["ci95"]
     assert _png_size(tmp_path / "weights.png") == (1100, 420)
 
 

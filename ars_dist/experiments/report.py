@@ -245,12 +245,24 @@ def _ratio_label(ratio: float) -> str:
     return f"{ratio:g}/1" if ratio >= 1 else f"1/{1 / ratio:g}"
 
 
+def weight_line(cells: list[dict[str, Any]], controller: str, key: str,
+                ticks: list[float]) -> tuple[np.ndarray, np.ndarray]:
+    """`weight_series` on the figure's ω grid: mean and 95 % CI at each tick, NaN where the controller
+    was not evaluated (a gap in its line)."""
+    at = dict(weight_series(cells, controller, key))
+    mean = np.array([at[r]["mean"] if r in at else np.nan for r in ticks], dtype=float)
+    ci = np.array([(at[r]["ci95"] or 0.0) if r in at else np.nan for r in ticks], dtype=float)
+    return mean, ci
+
+
 def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Path) -> None:
     """Paper Fig. 10: delay and energy per vehicle against ω1/ω2 (log axis), one line per controller
     with its 95 % CI band over the pooled evaluation episodes."""
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    ticks: list[float] = []
+    # every ω any controller was evaluated at; a controller missing some is drawn with gaps there, not
+    # with a line across them (a baseline run at a few ratios only)
+    ticks = sorted({c["values"]["mdp.weights"]["energy"] / c["values"]["mdp.weights"]["delay"] for c in cells})
     # IDM grey and GLOSA orange as in every figure; the learned controllers take the other tab10 colours,
     # so a fourth line never repeats GLOSA's.
     learned = iter(["#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#17becf"])
@@ -258,13 +270,16 @@ def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Pat
     for ax, key, label in ((axes[0], "delay_per_vehicle_s", "delay per vehicle (s)"),
                            (axes[1], "energy_per_vehicle_wh", "energy per vehicle (Wh)")):
         for c in controllers:
-            series = weight_series(cells, c, key)
-            x = np.array([r for r, _ in series])
-            mean = np.array([s["mean"] for _, s in series], dtype=float)
-            ci = np.array([s["ci95"] or 0.0 for _, s in series], dtype=float)
+            x = np.array(ticks)
+            mean, ci = weight_line(cells, c, key, ticks)
             (line,) = ax.plot(x, mean, marker="o", ms=3, lw=1.3, label=c, color=colours[c])
             ax.fill_between(x, mean - ci, mean + ci, alpha=0.2, color=line.get_color())
-            ticks = sorted(set(ticks) | set(x.tolist()))
+            # a point with no neighbour has no band to show: its CI as an error bar
+            alone = [i for i in range(len(x)) if not np.isnan(mean[i])
+                     and all(j < 0 or j >= len(x) or np.isnan(mean[j]) for j in (i - 1, i + 1))]
+            if alone:
+                ax.errorbar(x[alone], mean[alone], yerr=ci[alone], fmt="none", capsize=3, alpha=0.6,
+                            color=line.get_color())
         ax.set_xscale("log")
         ax.set_xticks(ticks, [_ratio_label(t) for t in ticks], fontsize=7)
         ax.minorticks_off()
