@@ -522,8 +522,6 @@ def _compare_folders(items: list[str], target: Path, is_sweep: bool) -> dict[str
                 report.evaluated_at_weights(evals, label, target)
             except ValueError as err:
                 raise BadInput(f"--compare {label}={evals}: {err}") from None
-            except (KeyError, TypeError) as err:  # an eval.json without the config's mdp.weights or seeds
-                raise BadInput(f"--compare {label}={evals}: an eval.json lacks {err}") from None
     return compare
 
 

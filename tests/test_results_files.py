@@ -6,6 +6,7 @@ from __future__ import annotations
 import hashlib
 import json
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -266,6 +267,17 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     with pytest.raises(ValueError, match=r"is evaluated at ω 7/1, where .*table3/results.json has no cell"):
         report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)
+    del doc["seeds"]  # not an `ars-dist eval --json` document: named, not a traceback
+    doc["config"]["mdp"]["weights"] = {"energy": 6.0, "delay": 1.0}
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=r"w6-1/eval.json has no 'seeds' list"):
+        report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)
+    del doc["config"]["mdp"]["weights"]
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    proc = subprocess.run([sys.executable, "-m", "ars_dist.cli", "report", str(sweep), "--compare",
+                           f"ppo-dr={tmp_path}"], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+    assert "w6-1/eval.json has no config.mdp.weights with energy and delay" in proc.stderr
 
 
 def test_exchange_swaps_two_folders_in_one_step(tmp_path: Path) -> None:

@@ -236,7 +236,7 @@ def evaluated_at_weights(folder: Path, label: str, sweep_dir: Path | None = None
         if label in doc.get("controllers", {}):
             if sweep_dir:
                 sweep.check_beside_sweep(path, doc, by_label, sweep_dir / "results.json")
-            cells.append({"values": {"mdp.weights": doc["config"]["mdp"]["weights"]},
+            cells.append({"values": {"mdp.weights": sweep.evaluated_weights(path, doc)},
                           "controllers": {label: doc["controllers"][label]}})
     return cells
 

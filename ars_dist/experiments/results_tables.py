@@ -257,7 +257,7 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
     rows = []
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
-        ratio, label = sweep_mod.weights_label(doc["config"]["mdp"]["weights"])
+        ratio, label = sweep_mod.weights_label(sweep_mod.evaluated_weights(path, doc))
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
         if sweep:

@@ -394,11 +394,22 @@ def cells_by_weights(results_json: Path) -> dict[str, list[dict[str, Any]]]:
     return by_label
 
 
+def evaluated_weights(path: Path, doc: dict[str, Any]) -> dict[str, float]:
+    """The ω an `ars-dist eval --json` document (read from `path`) was evaluated at: ValueError when it has none."""
+    weights = ((doc.get("config") or {}).get("mdp") or {}).get("weights") if isinstance(doc, dict) else None
+    if not (isinstance(weights, dict) and all(isinstance(weights.get(k), (int, float)) for k in ("energy", "delay"))):
+        raise ValueError(f"{path} has no config.mdp.weights with energy and delay (not an `ars-dist eval --json` "
+                         "document)")
+    return weights
+
+
 def check_beside_sweep(path: Path, doc: dict[str, Any], by_label: dict[str, list[dict[str, Any]]],
                        sweep: Path) -> None:
     """An `ars-dist eval --json` document (read from `path`) stands beside a weights sweep only if the
     sweep has cells at its ω, evaluated on the same measured MDP and seeds: else ValueError."""
-    label = weights_label(doc["config"]["mdp"]["weights"])[1]
+    label = weights_label(evaluated_weights(path, doc))[1]
+    if not isinstance(doc.get("seeds"), list):
+        raise ValueError(f"{path} has no 'seeds' list (not an `ars-dist eval --json` document)")
     cells = by_label.get(label)
     if not cells:
         raise ValueError(f"{path} is evaluated at ω {label}, where {sweep} has no cell")
