@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -290,3 +291,20 @@ def test_exchange_swaps_two_folders_in_one_step(tmp_path: Path) -> None:
     assert [p.name for p in (tmp_path / "b").iterdir()] == ["x"]
     with pytest.raises(OSError, match=r"cannot put .*/nothing in place of .*/a: No such file or directory"):
         publish.exchange(tmp_path / "nothing", tmp_path / "a")
+
+
+def test_the_results_index_names_every_folder_and_only_files_that_exist() -> None:
+    """results/README.md maps the paper's tables and figures to folders: a folder added without a row, a row
+    naming a file that is gone, or a README section renamed fails here."""
+    index = (REPO / "results" / "README.md").read_text()
+    named = set(re.findall(r"`(results/[^`]+)`", index))
+    missing = sorted(p for p in named if not (REPO / p).exists())
+    assert not missing, f"results/README.md names what does not exist: {missing}"
+    folders = {f"results/{p.name}" for p in (REPO / "results").iterdir() if p.is_dir()}
+    assert not folders - named, f"results/README.md has no row for {sorted(folders - named)}"
+    headings = [line.lstrip("#").strip() for line in (REPO / "README.md").read_text().splitlines()
+                if line.startswith("## ") or line.startswith("### ")]
+    for row in index.splitlines():
+        if row.startswith("| ") and not row.startswith("| paper |") and not row.startswith("| what |"):
+            section = row.rstrip(" |").rsplit(" | ", 1)[1]
+            assert any(h.startswith(section) for h in headings), f"no README section '{section}'"
