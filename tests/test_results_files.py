@@ -273,6 +273,10 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     with pytest.raises(ValueError, match=r"w6-1/eval.json has no 'seeds' list"):
         report.evaluated_at_weights(tmp_path, "ppo-dr", sweep)
+    doc["config"]["mdp"]["weights"] = {"energy": 6.0, "delay": 0.0}  # a valid config, but no ratio to draw at
+    (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
+    with pytest.raises(ValueError, match=r"w6-1/eval.json is evaluated at mdp.weights.delay = 0.0: no ω1/ω2"):
+        report.evaluated_at_weights(tmp_path, "ppo-dr")
     del doc["config"]["mdp"]["weights"]
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     proc = subprocess.run([sys.executable, "-m", "ars_dist.cli", "report", str(sweep), "--compare",

@@ -394,12 +394,19 @@ def cells_by_weights(results_json: Path) -> dict[str, list[dict[str, Any]]]:
     return by_label
 
 
-def evaluated_weights(path: Path, doc: dict[str, Any]) -> dict[str, float]:
-    """The ω an `ars-dist eval --json` document (read from `path`) was evaluated at: ValueError when it has none."""
-    weights = ((doc.get("config") or {}).get("mdp") or {}).get("weights") if isinstance(doc, dict) else None
-    if not (isinstance(weights, dict) and all(isinstance(weights.get(k), (int, float)) for k in ("energy", "delay"))):
+def evaluated_weights(path: Path, doc: Any) -> dict[str, float]:
+    """The ω an `ars-dist eval --json` document (read from `path`) was evaluated at, as plotted and tabled
+    against ω1/ω2: ValueError when it has none or its delay weight is 0 (no ratio)."""
+    weights: Any = doc
+    for key in ("config", "mdp", "weights"):
+        weights = weights.get(key) if isinstance(weights, dict) else None
+    numbers = isinstance(weights, dict) and all(
+        isinstance(weights.get(k), (int, float)) and not isinstance(weights.get(k), bool) for k in ("energy", "delay"))
+    if not numbers:
         raise ValueError(f"{path} has no config.mdp.weights with energy and delay (not an `ars-dist eval --json` "
                          "document)")
+    if weights["delay"] <= 0:
+        raise ValueError(f"{path} is evaluated at mdp.weights.delay = {weights['delay']}: no ω1/ω2 to place it at")
     return weights
 
 
