@@ -179,7 +179,7 @@ def test_paper_table_puts_the_papers_row_beside_the_mean_over_training_seeds(tmp
     row = results_tables.render("paper", "doc.json", tmp_path).splitlines()[2].split(" | ")
     # mean ± t(0.975, 1) · std / √2 over the two seeds: 75 ± 12.706 · 7.071 / 1.414 = 75 ± 63.53
     assert row[:5] == ["| episodic", "165.22", "75.00 ± 63.53", "26.20", "41.00 ± 12.71"]
-    assert row[7] == "82.9%" and row[8] == f"{saved:.1f}%" and row[-1] == "2 |"
+    assert row[5] == "0" and row[8] == "82.9%" and row[9] == f"{saved:.1f}%" and row[-1] == "2 |"
 
 
 def test_paper_table_maps_each_weight_ratio_to_the_papers_table3_row_and_refuses_other_grids(
@@ -188,7 +188,7 @@ def test_paper_table_maps_each_weight_ratio_to_the_papers_table3_row_and_refuses
     one_sixth = [c for c in cells if c["values"]["mdp.weights"] == {"energy": 1.0, "delay": 6.0}]
     (tmp_path / "doc.json").write_text(json.dumps({"cells": one_sixth}))
     row = results_tables.render("paper", "doc.json", tmp_path).splitlines()[2].split(" | ")
-    assert row[:2] == ["| 1/6", "55.11"] and row[3] == "70.98" and row[7] == "53.6%"  # the paper's tab:sen
+    assert row[:2] == ["| 1/6", "55.11"] and row[3] == "70.98" and row[8] == "53.6%"  # the paper's tab:sen
     platoon = [{**c, "values": {"scenario.platoon.hdvs": 3, "seed": c["values"]["seed"]}} for c in one_sixth]
     (tmp_path / "doc.json").write_text(json.dumps({"cells": platoon}))
     (tmp_path / "README.md").write_text("<!-- results: paper doc.json -->\n<!-- /results -->\n")
@@ -243,7 +243,9 @@ def test_drl_columns_refuse_an_evaluation_of_another_mdp_than_the_sweeps(tmp_pat
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     table = results_tables.drl_weights_table(tmp_path, REPO / "results" / "table3" / "results.json")
     row = next(line for line in table.splitlines() if line.startswith("| 6/1 |"))
-    assert row.split(" | ")[5] == "74.17 ± 9.54"  # ARS's 6/1 delay over its 3 training seeds, beside PPO's
+    assert row.split(" | ")[6] == "74.17 ± 9.54"  # ARS's 6/1 delay over its 3 training seeds, beside PPO's
+    # one PPO training seed: no verdict on the learners, whatever the difference
+    assert row.split(" | ")[-2] == "not established (1 PPO-DR training seed)"
     doc["config"]["mdp"]["reward"] = "distributed"  # the return of another reward is no paired comparison
     (tmp_path / "w6-1" / "eval.json").write_text(json.dumps(doc))
     with pytest.raises(ValueError, match=r"w6-1/eval.json is not evaluated on the MDP and seeds of .*table3/results"):

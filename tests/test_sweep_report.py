@@ -210,8 +210,8 @@ def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
     assert [r["ars_energy_wh"] for r in rows] == [47.0, 22.0] and rows[1]["ars_energy_saved_pct"] == 56.0
     assert [r["ars_cut_episodes"] for r in rows] == [2, 0]
     table = sweep.markdown(sw, rows)
-    assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 0 | 56.0% | -8.7% | 50.00 | 46.00 | 0 |" in table
-    assert "| 1.0/6.0 | 2 | 47.00 † | 50.00 | 2 |" in table
+    assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 0.00 | 0 | 56.0% | -8.7% | 50.00 | 46.00 | 0.00 | 0 |" in table
+    assert "| 1.0/6.0 | 2 | 47.00 † | 50.00 | 0.00 | 2 |" in table
 
 
 def test_a_grid_key_named_like_a_controller_is_a_table_column() -> None:
@@ -233,7 +233,7 @@ def test_paired_differences_vs_glosa_by_hand() -> None:
     cell = {"controllers": {
         "ars": {"episodes": [ep(1, -10.0, 20.0, 50.0), ep(2, -14.0, 22.0, 52.0), ep(3, -30.0, 5.0, 900.0, "horizon")]},
         "glosa": {"episodes": [ep(1, -12.0, 30.0, 49.0), ep(2, -15.0, 31.0, 52.0), ep(3, -20.0, 33.0, 60.0)]}}}
-    out = sweep.paired_vs([cell], "ars", "glosa")
+    out = sweep.paired_one_policy(cell, "ars", "glosa")
     assert out["ars_minus_glosa_return"] == pytest.approx((2.0 + 1.0 - 10.0) / 3)
     assert out["ars_minus_glosa_energy_wh"] == pytest.approx(-9.5)  # the cut episode has no energy to compare
     assert out["ars_minus_glosa_energy_wh_ci95"] == pytest.approx(12.706 * np.sqrt(0.5) / np.sqrt(2))  # std √½

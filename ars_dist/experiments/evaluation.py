@@ -10,6 +10,7 @@ import numpy as np
 
 from ars_dist.algo.mlp_policy import MLPSpec
 from ars_dist.config import Config
+from ars_dist.experiments.seed_stats import crossed, t95
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.protocol import VEHICLE_KEYS, EpisodeTask
 
@@ -35,10 +36,6 @@ METRICS = ("energy_per_vehicle_wh", "delay_per_vehicle_s", "energy_total_wh", "s
 CROSSED_ONLY = ("energy_per_vehicle_wh", "energy_total_wh", "fuel_per_vehicle_g", "co2_per_vehicle_g")
 # What a combustion (or grid-charged) fleet adds to an episode: fuel and CO2 (absent from older files).
 EMISSION_METRICS = ("fuel_per_vehicle_g", "co2_per_vehicle_g")
-# Two-sided 95 % Student-t quantiles for 1…30 degrees of freedom; 1.96 beyond.
-_T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
-        2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
-        2.045, 2.042)
 
 
 def _episode(info: dict[str, Any]) -> dict[str, Any]:
@@ -70,12 +67,7 @@ def spread(values: Sequence[float | None]) -> dict[str, float | None]:
     if len(x) == 1:
         return {"mean": float(x[0]), "std": None, "ci95": None}
     std = float(x.std(ddof=1))
-    t = _T95[len(x) - 2] if len(x) - 1 <= len(_T95) else 1.96
-    return {"mean": float(x.mean()), "std": std, "ci95": t * std / np.sqrt(len(x))}
-
-
-def crossed(episode: dict[str, Any]) -> bool:
-    return episode.get("ended_by") in (None, "crossed")  # None: an eval.json from before ended_by
+    return {"mean": float(x.mean()), "std": std, "ci95": t95(len(x) - 1) * std / np.sqrt(len(x))}
 
 
 def summarise(episodes: list[dict[str, Any]]) -> dict[str, Any]:

@@ -211,17 +211,30 @@ def distributions(groups: dict[str, list[dict[str, Any]]], controllers: list[str
     plt.close(fig)
 
 
+FIXED_CONTROLLERS = ("idm", "glosa", "sumo_idm")  # no training seed: the same episodes in every cell
+
+
 def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> list[tuple[float, dict[str, Any]]]:
-    """(ω1/ω2, spread) per weights grid point, sorted by ω1/ω2: the mean and 95 % CI of `key` over every
-    evaluation episode of every training seed at that point (energy without the cut episodes, as the
-    tables; delay with them)."""
-    pooled: dict[float, list[float]] = {}
+    """(ω1/ω2, spread) per weights grid point, sorted by ω1/ω2. A learner with several training seeds there:
+    the mean and 95 % CI over its runs, each the mean of `key` over its evaluation episodes (the training
+    seed is the unit). A fixed controller, or a learner with one run there: over that one run's episodes.
+    Energy without the cut episodes, as the tables; delay with them."""
+    runs: dict[float, list[list[float]]] = {}
     for cell in cells:
         w = cell["values"]["mdp.weights"]
-        values = pooled.setdefault(w["energy"] / w["delay"], [])
-        values += [e[key] for e in cell["controllers"].get(controller, {}).get("episodes", [])
-                   if e.get(key) is not None and (key != "energy_per_vehicle_wh" or evaluation.crossed(e))]
-    return [(ratio, evaluation.spread(v)) for ratio, v in sorted(pooled.items()) if v]
+        runs.setdefault(w["energy"] / w["delay"], []).append(
+            [e[key] for e in cell["controllers"].get(controller, {}).get("episodes", [])
+             if e.get(key) is not None and (key != "energy_per_vehicle_wh" or evaluation.crossed(e))])
+    series = []
+    for ratio, episodes in sorted(runs.items()):
+        episodes = [run for run in episodes if run]
+        if not episodes:
+            continue
+        if controller in FIXED_CONTROLLERS or len(episodes) == 1:
+            series.append((ratio, evaluation.spread(episodes[0])))
+        else:
+            series.append((ratio, evaluation.spread([float(np.mean(run)) for run in episodes])))
+    return series
 
 
 def evaluated_at_weights(folder: Path, label: str, sweep_dir: Path | None = None) -> list[dict[str, Any]]:
@@ -257,7 +270,7 @@ def weight_line(cells: list[dict[str, Any]], controller: str, key: str,
 
 def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Path) -> None:
     """Paper Fig. 10: delay and energy per vehicle against ω1/ω2 (log axis), one line per controller
-    with its 95 % CI band over the pooled evaluation episodes."""
+    with its 95 % CI band (weight_series: over training seeds where a learner has several)."""
     plt = _plt()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     # every ω any controller was evaluated at; a controller missing some is drawn with gaps there, not
@@ -287,7 +300,8 @@ def weight_curves(cells: list[dict[str, Any]], controllers: list[str], path: Pat
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8)
-    fig.suptitle("against the weights (band: 95 % CI over the evaluation episodes of all training seeds)")
+    fig.suptitle("against the weights (band: 95 % CI over training seeds; over the test episodes for IDM, GLOSA "
+                 "and a learner with one seed)", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=FIG_DPI)
     plt.close(fig)

@@ -15,11 +15,11 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
+import numpy as np
 import yaml
 
-from ars_dist.experiments import evaluation
+from ars_dist.experiments import evaluation, seed_stats
 from ars_dist.experiments import sweep as sweep_mod
-from ars_dist.experiments.sweep import paired_vs
 
 BLOCK = re.compile(r"<!-- results: (\S+) (\S+) -->\n(.*?)<!-- /results -->", re.S)
 PAPER_IDM = {"delay_per_vehicle_s": 57.98, "energy_per_vehicle_wh": 612.42 / 4}  # Table II, 1+3
@@ -55,8 +55,12 @@ def _load(path: Path) -> dict[str, Any]:
 
 
 def eval_table(path: Path) -> str:
-    """An `eval --json` document as the CLI prints it."""
-    return evaluation.markdown_table(_load(path)["controllers"])
+    """An `eval --json` document as the CLI prints it, and what its CIs are: over the test episodes of each
+    controller's one fixed policy — no statement about a learner's other training seeds."""
+    doc = _load(path)
+    return (evaluation.markdown_table(doc["controllers"]) + "\n\n"
+            f"Mean ± 95 % CI over the {len(doc['seeds'])} evaluation episodes of one fixed policy per controller "
+            "(the variation over traffic, not over training seeds).")
 
 
 def idm_calibration(folder: Path) -> str:
@@ -88,44 +92,83 @@ def _point(values: dict[str, Any]) -> str:
 
 
 def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
-    """Per cell of a sweep: a and b's return, energy and delay (mean ± 95 % CI over the evaluation
-    seeds) and the paired differences, with the verdict of issue 11's criterion. Rows name the grid
-    point, and the training seed when the sweep has more than one."""
+    """Per cell of a sweep (one trained policy each): a and b's return, energy and delay (mean ± 95 % CI over
+    the evaluation seeds: the variation of that one fixed policy) and the paired differences, with the verdict
+    of issue 11's criterion for that policy. Where a grid point has several training seeds, a row over them
+    follows its cells: the training seed as the unit (sweep.versus_over_seeds), which is what a claim about
+    the learner rests on."""
     doc = _load(path)
     several_seeds = len({c["values"].get("seed") for c in doc["cells"]}) > 1
     lines = [f"| grid point | {a} return | {b} return | {a} − {b} return | {a} energy/veh (Wh) | {b} energy/veh (Wh) "
-             f"| {a} delay/veh (s) | {b} delay/veh (s) | {a} − {b} energy | {a} − {b} delay | cut ({a}/{b}) "
-             f"| {a} ≥ {b} |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"]
-    for cell in doc["cells"]:
-        ra, rb = cell["controllers"][a], cell["controllers"][b]
-        d = paired_vs([cell], a, b)
-        diff = {key: evaluation.signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
-                for key in ("return", "energy_wh", "delay_s")}
-
-        ret, ret_ci = d[f"{a}_minus_{b}_return"], d[f"{a}_minus_{b}_return_ci95"] or 0.0
-        e_mean, e_ci = d[f"{a}_minus_{b}_energy_wh"], d[f"{a}_minus_{b}_energy_wh_ci95"] or 0.0
-        s_mean, s_ci = d[f"{a}_minus_{b}_delay_s"], d[f"{a}_minus_{b}_delay_s_ci95"] or 0.0
-        # b dominates a when it is better on both energy and delay beyond the paired 95 % CI
-        dominated = e_mean is not None and s_mean is not None and e_mean - e_ci > 0 and s_mean - s_ci > 0
-        verdict = ("yes" if ret is not None and ret >= 0 else
-                   ("within CI" if ret is not None and ret + ret_ci >= 0 else "no")) + (
-            f", dominated by {b}" if dominated else "")
-        cut = f"{ra.get('cut_episodes', 0)}/{rb.get('cut_episodes', 0)}"
-        cell_seed = cell["values"].get("seed")
-        lines.append(
-            f"| {_point(cell['values'])}{f', seed {cell_seed}' if several_seeds else ''} | "
-            f"{_pm(ra['stats']['return'], 1)} | {_pm(rb['stats']['return'], 1)} | "
-            f"{diff['return']} | {_pm(ra['stats']['energy_per_vehicle_wh'])} | "
-            f"{_pm(rb['stats']['energy_per_vehicle_wh'])} | {_pm(ra['stats']['delay_per_vehicle_s'])} | "
-            f"{_pm(rb['stats']['delay_per_vehicle_s'])} | {diff['energy_wh']} | {diff['delay_s']} | {cut} | "
-            f"{verdict} |")
+             f"| {a} delay/veh (s) | {b} delay/veh (s) | {a} − {b} energy | {a} − {b} delay | {a} stops/veh "
+             f"| {b} stops/veh | cut ({a}/{b}) | verdict |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"]
+    for _point_values, members in sweep_mod.by_grid_point(doc["cells"]):
+        for cell in members:
+            lines.append(_versus_cell_row(cell, a, b, several_seeds))
+        if len(members) > 1:
+            lines.append(_versus_seeds_row(members, a, b))
     seeds = doc["cells"][0]["seeds"] if doc["cells"] else []
     split = doc["cells"][0].get("split", "test") if doc["cells"] else "test"
     lines.append("")
-    lines.append(f"{len(seeds)} {split} seeds ({seeds[0]}–{seeds[-1]}); paired differences per seed, mean ± 95 % CI."
+    lines.append(f"{len(seeds)} {split} seeds ({seeds[0]}–{seeds[-1]}). A row per trained policy: mean ± 95 % CI "
+                 "over those seeds and paired differences per seed — the variation of that one fixed policy; its "
+                 f"verdict: {a} ≥ {b} on the return (yes / within CI / no). **Bold** rows: over the training seeds "
+                 "(each the mean of its episodes; paired per training seed first, then mean ± 95 % t CI over the "
+                 f"seeds), with P({a} > {b}) (its 95 % Wilson interval) and the verdict a claim about the "
+                 "learner rests on. † some episodes did not end with the platoon across."
                  if seeds else "no cells")
     return "\n".join(lines)
+
+
+def _cut_mark(*results: dict[str, Any]) -> str:
+    return " †" if any(r.get("cut_episodes") for r in results) else ""
+
+
+def _versus_cell_row(cell: dict[str, Any], a: str, b: str, several_seeds: bool) -> str:
+    ra, rb = cell["controllers"][a], cell["controllers"][b]
+    d = sweep_mod.paired_one_policy(cell, a, b)  # one fixed policy: its test seeds are the pairs
+    diff = {key: evaluation.signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
+            for key in ("return", "energy_wh", "delay_s")}
+    ret, ret_ci = d[f"{a}_minus_{b}_return"], d[f"{a}_minus_{b}_return_ci95"] or 0.0
+    e_mean, e_ci = d[f"{a}_minus_{b}_energy_wh"], d[f"{a}_minus_{b}_energy_wh_ci95"] or 0.0
+    s_mean, s_ci = d[f"{a}_minus_{b}_delay_s"], d[f"{a}_minus_{b}_delay_s_ci95"] or 0.0
+    # b dominates a when it is better on both energy and delay beyond the paired 95 % CI
+    dominated = e_mean is not None and s_mean is not None and e_mean - e_ci > 0 and s_mean - s_ci > 0
+    verdict = ("yes" if ret is not None and ret >= 0 else
+               ("within CI" if ret is not None and ret + ret_ci >= 0 else "no")) + (
+        f", dominated by {b}" if dominated else "")
+    cut = f"{ra.get('cut_episodes', 0)}/{rb.get('cut_episodes', 0)}"
+    cell_seed = cell["values"].get("seed")
+    return (f"| {_point(cell['values'])}{f', seed {cell_seed}' if several_seeds else ''} | "
+            f"{_pm(ra['stats']['return'], 1)} | {_pm(rb['stats']['return'], 1)} | "
+            f"{diff['return']} | {_pm(ra['stats']['energy_per_vehicle_wh'])}{_cut_mark(ra)} | "
+            f"{_pm(rb['stats']['energy_per_vehicle_wh'])}{_cut_mark(rb)} | {_pm(ra['stats']['delay_per_vehicle_s'])} | "
+            f"{_pm(rb['stats']['delay_per_vehicle_s'])} | {diff['energy_wh']} | {diff['delay_s']} | "
+            f"{_num(ra.get('stops_per_vehicle'))} | {_num(rb.get('stops_per_vehicle'))} | {cut} | {verdict} |")
+
+
+def _versus_seeds_row(members: list[dict[str, Any]], a: str, b: str) -> str:
+    """A grid point over its training seeds: a's mean ± CI over seeds, b's (a fixed controller) over its
+    episodes, the paired differences per training seed then over seeds, P(a > b) and the verdict."""
+    ctl = [m["controllers"] for m in members]
+    stats = sweep_mod.versus_over_seeds(members, a, b)
+    paired = sweep_mod.versus_cells(stats, a, b)
+    cut_a = sum(c[a].get("cut_episodes", 0) for c in ctl)
+    cut_b = ctl[0][b].get("cut_episodes", 0)
+    mark_a = " †" if cut_a else ""
+    return (f"| **{_point(members[0]['values'])}, over {len(members)} training seeds** | "
+            f"{_pm(_over_seeds(ctl, a, 'return'), 1)} | {_pm(_stats(ctl[0][b], 'return'), 1)} | **{paired[0]}** | "
+            f"{_pm(_over_seeds(ctl, a, 'energy_per_vehicle_wh'))}{mark_a} | "
+            f"{_pm(_stats(ctl[0][b], 'energy_per_vehicle_wh'))}{_cut_mark(ctl[0][b])} | "
+            f"{_pm(_over_seeds(ctl, a, 'delay_per_vehicle_s'))} | {_pm(_stats(ctl[0][b], 'delay_per_vehicle_s'))} | "
+            f"{paired[1]} | {paired[2]} | {_pm(_over_seeds(ctl, a, 'stops_per_vehicle'))} | "
+            f"{_num(ctl[0][b].get('stops_per_vehicle'))} | {cut_a}/{cut_b} | "
+            f"**{paired[4]}**, P({a} > {b}) {paired[3]} |")
+
+
+def _num(x: float | None, digits: int = 2) -> str:
+    return "–" if x is None else f"{x:.{digits}f}"
 
 
 def sweep_table(path: Path) -> str:
@@ -154,6 +197,8 @@ def per_seed_table(path: Path) -> str:
         for c in controllers:
             res = cell["controllers"][c]
             row += [f"{res[k]:.{d}f}" if res.get(k) is not None else "–" for k, d in keys]
+            if res.get("cut_episodes"):
+                row[-2] += " †"  # the energy: over the episodes that got across only
             row.append(str(res.get("cut_episodes", 0)))
         lines.append("| " + " | ".join(row) + " |")
     row = [f"mean over {len(cells)} seeds"]
@@ -164,7 +209,14 @@ def per_seed_table(path: Path) -> str:
     seeds = cells[0]["seeds"] if cells else []
     split = cells[0].get("split", "test") if cells else "test"
     lines += ["", f"Each row: {len(seeds)} {split} episodes ({seeds[0]}–{seeds[-1]}); the last row: mean ± 95 % CI "
-                  "over the training seeds." if seeds else "no cells"]
+                  "over the training seeds. † some episodes did not end with the platoon across: energy is over the "
+                  "others only." if seeds else "no cells"]
+    if cells and "ars" in controllers and "idm" in controllers:
+        crawl = seed_stats.crawl_fraction(seed_stats.seed_means(cells, "ars", "delay_per_vehicle_s"),
+                                          cells[0]["controllers"]["idm"].get("delay_per_vehicle_s"))
+        lines.append(f"ARS crawls (delay per vehicle more than {seed_stats.CRAWL_MARGIN_S:.0f} s above IDM's) at "
+                     f"{crawl['k']} of {crawl['n']} training seeds (95 % Wilson interval of the fraction "
+                     f"{crawl['lo']:.2f}–{crawl['hi']:.2f}).")
     return "\n".join(lines)
 
 
@@ -243,18 +295,20 @@ def drl_tuning_table(folder: Path) -> str:
 
 
 def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
-    """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω on its own
-    (folder/*/eval.json, one `ars-dist eval --json` each), next to the paper's PPO-with-DR and DDPG columns;
-    with `sweep` (an ARS weights sweep's results.json, same MDP and test seeds), ARS beside it and the paired
-    ARS − baseline return, pooled over ARS's training seeds."""
-    lines = ["| ω1/ω2 | controller | paper PPO-DR delay/veh (s) | paper DDPG delay/veh (s) | delay/veh (s) "
+    """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω (folder/*/eval.json, one
+    `ars-dist eval --json` per training seed), next to the paper's PPO-with-DR and DDPG columns; with `sweep`
+    (an ARS weights sweep's results.json, same MDP and test seeds), ARS beside it and ARS − baseline with the
+    training seed as the unit: each run's mean return over the test seeds, the difference of the two
+    learners' means over their runs with the Welch CI, P(ARS > baseline) and the verdict — "not established"
+    while either learner has one training seed."""
+    lines = ["| ω1/ω2 | controller | runs | paper PPO-DR delay/veh (s) | paper DDPG delay/veh (s) | delay/veh (s) "
              + ("| ARS delay/veh (s) " if sweep else "")
              + "| paper PPO-DR energy/veh (Wh) | paper DDPG energy/veh (Wh) | energy/veh (Wh) "
-             + ("| ARS energy/veh (Wh) " if sweep else "") + "| cut | return "
-             + ("| ARS − controller return " if sweep else "") + "| train wall (s) |",
-             "|---|---|" + "---:|" * (12 if sweep else 9)]
+             + ("| ARS energy/veh (Wh) " if sweep else "") + "| stops/veh | cut | return "
+             + ("| ARS − controller return | P(ARS > controller) | verdict " if sweep else "") + "| train wall (s) |",
+             "|---|---|" + "---:|" * (16 if sweep else 11)]
     ars = sweep_mod.cells_by_weights(sweep) if sweep else {}
-    rows = []
+    groups: dict[tuple[float, str, str], list[tuple[dict[str, Any], float | None]]] = {}
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
         ratio, label = sweep_mod.weights_label(sweep_mod.evaluated_weights(path, doc))
@@ -262,35 +316,65 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
         if sweep:
             sweep_mod.check_beside_sweep(path, doc, ars, sweep)
-        rows += [(ratio, name, label, res, wall, doc["seeds"]) for name, res in doc["controllers"].items()]
-    for _, name, label, res, wall, _seeds in sorted(rows, key=lambda r: (r[0], r[1])):
-        ppo, ddpg = (PAPER_DRL_TABLE3[k].get(label) for k in ("ppo-dr", "ddpg"))
-
-        def paper(v: tuple[float, float] | None, i: int) -> str:
-            return "–" if v is None else f"{v[i]:.2f}"
-
-        cells = ars.get(label, [])
-        ctl = [c["controllers"] for c in cells]
-        beside = {k: f" {_pm(_over_seeds(ctl, 'ars', k))} |" if sweep else ""
-                  for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh")}
-        paired = ""
-        if sweep:
-            d = paired_vs([{"controllers": {"ars": c["ars"], name: res}} for c in ctl], "ars", name)
-            paired = f" {evaluation.signed(d[f'ars_minus_{name}_return'], d[f'ars_minus_{name}_return_ci95'])} |"
-        lines.append(f"| {label} | {name} | {paper(ppo, 0)} | {paper(ddpg, 0)} | "
-                     f"{_pm(_stats(res, 'delay_per_vehicle_s'))} |{beside['delay_per_vehicle_s']} {paper(ppo, 1)} | "
-                     f"{paper(ddpg, 1)} | {_pm(_stats(res, 'energy_per_vehicle_wh'))} |"
-                     f"{beside['energy_per_vehicle_wh']} {res.get('cut_episodes', 0)} | {res['return']:.1f} |{paired} "
-                     f"{'–' if wall is None else f'{wall:.0f}'} |")
-    counts = sorted({len(seeds) for *_rest, seeds in rows})
-    lines += ["", f"Mean ± 95 % CI over the {'/'.join(map(str, counts))} test episodes of one training seed; "
-              "return on the evaluated config's own reward and ω"
-              + ("; ARS: mean ± 95 % CI over its training seeds (each the mean of its test episodes); "
-                 "ARS − controller: paired per test seed, pooled over ARS's training seeds (mean ± 95 % CI)"
-                 if sweep else "")
-              + "; train wall: the training's one process (its validation episodes included), – where the "
-              "training files live elsewhere (see the eval's provenance command)."]
+        for name, res in doc["controllers"].items():
+            groups.setdefault((ratio, name, label), []).append((res, wall))
+    counts = set()
+    for (_ratio, name, label), runs in sorted(groups.items(), key=lambda g: (g[0][0], g[0][1])):
+        counts.add(len(runs))
+        lines.append(_drl_weights_row(name, label, runs, [c["controllers"] for c in ars.get(label, [])], sweep))
+    lines += ["", "runs: the controller's training seeds at that ω. With one run its columns are mean ± 95 % CI over "
+              f"the {'/'.join(map(str, sorted({len(_load(p)['seeds']) for p in folder.glob('*/eval.json')})))} test "
+              "episodes (the variation of one fixed policy); with several, mean ± 95 % CI over the runs (each the "
+              "mean of its episodes). Return on the evaluated config's own reward and ω"
+              + ("; ARS: mean ± 95 % CI over its training seeds (each the mean of its test episodes); ARS − "
+                 "controller: the difference of the two learners' means over their runs (each run the mean of its "
+                 "test episodes, both on the same test seeds) with the 95 % Welch t CI, which needs two runs of "
+                 "each; P(ARS > controller): over all pairs of runs, with its 95 % CI (Wilson against one run, "
+                 "stratified bootstrap otherwise); verdict: who is ahead beyond the CI, else level, and not "
+                 "established with one run of either learner" if sweep else "")
+              + "; train wall: the training's one process (its validation episodes included), summed over runs, – "
+              "where the training files live elsewhere (see the eval's provenance command). † some episodes did "
+              "not end with the platoon across."]
     return "\n".join(lines)
+
+
+def _drl_weights_row(name: str, label: str, runs: list[tuple[dict[str, Any], float | None]],
+                     ars_cells: list[dict[str, Any]], sweep: Path | None) -> str:
+    ppo, ddpg = (PAPER_DRL_TABLE3[k].get(label) for k in ("ppo-dr", "ddpg"))
+
+    def paper(v: tuple[float, float] | None, i: int) -> str:
+        return "–" if v is None else f"{v[i]:.2f}"
+
+    results = [res for res, _wall in runs]
+
+    def own(key: str) -> str:  # one run: over its episodes; several: over the runs
+        st = _stats(results[0], key) if len(results) == 1 else evaluation.spread([r.get(key) for r in results])
+        return _pm(st)
+
+    beside = {k: f" {_pm(_over_seeds(ars_cells, 'ars', k))} |" if sweep else ""
+              for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh")}
+    paired = ""
+    if sweep:
+        mine = [c["ars"]["return"] for c in ars_cells]
+        theirs = [r["return"] for r in results]
+        diff = seed_stats.welch(mine, theirs)
+        p = seed_stats.probability_of_improvement(mine, theirs)
+        word = seed_stats.verdict(diff["mean"], diff["ci95"], min(len(mine), len(theirs)), "ARS", name.upper())
+        word = word.replace("1 training seed", f"1 {name.upper()} training seed" if len(theirs) == 1 else
+                            "1 ARS training seed")
+        share = "–" if p["p"] is None else f"{p['p']:.2f} [{p['lo']:.2f}–{p['hi']:.2f}]"
+        paired = f" {evaluation.signed(diff['mean'], diff['ci95'])} | {share} | {word} |"
+    cut = sum(r.get("cut_episodes", 0) for r in results)
+    walls = [w for _res, w in runs if w is not None]
+    stops = [r.get("stops_per_vehicle") for r in results]
+    mean_stops = None if None in stops else float(np.mean(stops))
+    ret = evaluation.spread([r["return"] for r in results])
+    ret_text = _pm(ret, 1) if len(results) > 1 else f"{ret['mean']:.1f}"
+    wall = _num(sum(walls), 0) if len(walls) == len(runs) else "–"
+    return (f"| {label} | {name} | {len(runs)} | {paper(ppo, 0)} | {paper(ddpg, 0)} | {own('delay_per_vehicle_s')} |"
+            f"{beside['delay_per_vehicle_s']} {paper(ppo, 1)} | {paper(ddpg, 1)} | "
+            f"{own('energy_per_vehicle_wh')}{' †' if cut else ''} |{beside['energy_per_vehicle_wh']} "
+            f"{_num(mean_stops)} | {cut} | {ret_text} |{paired} {wall} |")
 
 
 def bench_env_table(path: Path) -> str:
@@ -367,9 +451,10 @@ def contexts_table(folder: Path) -> str:
     special = _load(folder / "specialists" / "results.json")["cells"]
     labels = list(general[0].get("evaluated_in", {})) if general else []
     lines = ["| context | one policy: energy/veh (Wh) | delay/veh (s) | return | per-context policy: energy/veh (Wh) "
-             "| delay/veh (s) | return | one − per-context: return | energy (Wh) | delay (s) | IDM energy/veh (Wh) "
-             "| IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) | training seeds |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+             "| delay/veh (s) | return | one − per-context: return | energy (Wh) | delay (s) | verdict "
+             "| IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) "
+             "| cut (one / per-context) | training seeds |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---|"]
 
     def row(label: str, mine: list[tuple[int, dict[str, Any]]], theirs: list[tuple[int, dict[str, Any]]]) -> str:
         base = mine[0][1] if mine else {}
@@ -379,12 +464,20 @@ def contexts_table(folder: Path) -> str:
                       for k, d in (("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2), ("return", 1))]
         own = dict(theirs)  # the same training seed in both sweeps, evaluated on the same test seeds
         pairs = [{"controllers": {"one": c["ars"], "own": own[seed]["ars"]}} for seed, c in mine if seed in own]
-        diff = paired_vs(pairs, "one", "own") if pairs else {}
+        diff = seed_stats.paired_over_seeds(pairs, "one", "own") if pairs else {}
         cells += [evaluation.signed(diff.get(f"one_minus_own_{k}"), diff.get(f"one_minus_own_{k}_ci95"), d)
                   for k, d in (("return", 1), ("energy_wh", 2), ("delay_s", 2))]
+        cells.append(seed_stats.verdict(diff.get("one_minus_own_return"), diff.get("one_minus_own_return_ci95"),
+                                        diff.get("one_minus_own_seeds", 0), "one policy", "per-context")
+                     if pairs else "–")
         for controller in ("idm", "glosa"):
             cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
+        cuts = [sum(c["ars"].get("cut_episodes", 0) for _seed, c in group) for group in (mine, theirs)]
+        cells.append(f"{cuts[0]} / {cuts[1] if theirs else '–'}")
         cells.append(f"{len(mine)} / {len(theirs) if theirs else '–'}")
+        for i, group in enumerate((mine, theirs)):  # † on the energy of a policy with cut episodes
+            if group and cuts[i]:
+                cells[1 + 3 * i] += " †"
         return "| " + " | ".join(cells) + " |"
 
     for label in labels:
@@ -398,9 +491,11 @@ def contexts_table(folder: Path) -> str:
     walls = [c["provenance"]["wall_s"] for c in general]
     special_walls = [c["provenance"]["wall_s"] for c in special]
     lines += ["", "ARS: mean ± 95 % CI over the training seeds (each the mean of its test episodes); "
-              "one − per-context: paired differences per training seed and test seed, pooled (mean ± 95 % CI; "
-              "a positive return, negative energy or delay favour the one policy); IDM, GLOSA: mean ± 95 % CI "
-              "over the test episodes.",
+              "one − per-context: per training seed the mean paired difference over the test seeds (the same "
+              "seed's two policies), then mean ± 95 % t CI over the training seeds (a positive return, negative "
+              "energy or delay favour the one policy); verdict: who is ahead beyond that CI, else level; IDM, "
+              "GLOSA: mean ± 95 % CI over the test episodes; cut: test episodes (summed over the training seeds) "
+              "that did not end with the platoon across, marked † on the energy, which is over the others only.",
               f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
               f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
               f"(its evaluations in every context included); the per-context policies {sum(special_walls):.0f} s "
@@ -425,9 +520,9 @@ def paper_table(path: Path) -> str:
     "Imp." (% less than IDM), theirs against their IDM and ours against ours."""
     cells = _load(path)["cells"]
     lines = ["| grid point | paper ARS delay/veh (s) | ARS delay/veh (s) | paper ARS energy/veh (Wh) "
-             "| ARS energy/veh (Wh) | paper Imp. delay | Imp. delay | paper Imp. energy | Imp. energy "
+             "| ARS energy/veh (Wh) | ARS cut | paper Imp. delay | Imp. delay | paper Imp. energy | Imp. energy "
              "| GLOSA delay/veh (s) | GLOSA energy/veh (Wh) | training seeds |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 
     def pct(x: float | None) -> str:
         return "–" if x is None else f"{x:.1f}%"
@@ -447,14 +542,16 @@ def paper_table(path: Path) -> str:
         theirs = [None, None] if paper is None else [
             evaluation.saved_pct(PAPER_IDM[k], v) for k, v in zip(("delay_per_vehicle_s", "energy_per_vehicle_wh"),
                                                                   paper, strict=True)]
+        cut = sum(c["ars"].get("cut_episodes", 0) for c in ctl)
         lines.append(
             f"| {label} | {'–' if paper is None else f'{paper[0]:.2f}'} | {_pm(delay)} | "
-            f"{'–' if paper is None else f'{paper[1]:.2f}'} | {_pm(energy)} | {pct(theirs[0])} | {pct(ours[0])} | "
+            f"{'–' if paper is None else f'{paper[1]:.2f}'} | {_pm(energy)}{' †' if cut else ''} | {cut} | "
+            f"{pct(theirs[0])} | {pct(ours[0])} | "
             f"{pct(theirs[1])} | {pct(ours[1])} | {_pm(_stats(glosa, 'delay_per_vehicle_s'))} | "
             f"{_pm(_stats(glosa, 'energy_per_vehicle_wh'))} | {len(members)} |")
     lines.append(f"| IDM | {PAPER_IDM['delay_per_vehicle_s']:.2f} | {_pm(_stats(idm, 'delay_per_vehicle_s'))} | "
                  f"{PAPER_IDM['energy_per_vehicle_wh']:.2f} | {_pm(_stats(idm, 'energy_per_vehicle_wh'))} "
-                 "| – | – | – | – | – | – | – |")
+                 f"| {idm.get('cut_episodes', 0)} | – | – | – | – | – | – | – |")
     seeds = cells[0]["seeds"] if cells else []
     lines += ["", f"Paper: its Table II/III ARS rows per vehicle (Table II's platoon totals ÷ 4; its DR row beside "
               f"both readings of DR), Imp. against its own IDM row (Table II: "
@@ -462,7 +559,8 @@ def paper_table(path: Path) -> str:
               f"Here: mean ± 95 % CI over the training seeds of each "
               f"policy's mean over {len(seeds)} test episodes"
               + (f" ({seeds[0]}–{seeds[-1]})" if seeds else "") + "; IDM and GLOSA: mean ± 95 % CI over the "
-              "test episodes; Imp. against this IDM."]
+              "test episodes; Imp. against this IDM; cut: test episodes without the platoon across (summed over "
+              "the training seeds; † energy over the others only)."]
     return "\n".join(lines)
 
 

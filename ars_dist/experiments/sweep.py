@@ -26,7 +26,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError, field_validator
 from pydantic import Field as PydanticField
 
 from ars_dist.config import NAME_PATTERN, Config, ConfigError, Controller, from_dict, load, read_yaml
-from ars_dist.experiments import evaluation
+from ars_dist.experiments import evaluation, seed_stats
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store import provenance
@@ -345,29 +345,34 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
                     row[f"{controller}_{short}_saved_pct"] = evaluation.saved_pct(
                         row.get(f"idm_{short}_{unit}"), row.get(f"{controller}_{short}_{unit}"))
         if "ars" in sweep.controllers and "glosa" in sweep.controllers:
-            row.update(paired_vs(members, "ars", "glosa"))
+            row.update(versus_over_seeds(members, "ars", "glosa"))
+        if "ars" in sweep.controllers and "idm" in sweep.controllers:
+            crawl = seed_stats.crawl_fraction(seed_stats.seed_means(members, "ars", "delay_per_vehicle_s"),
+                                              row.get("idm_delay_s"))
+            row.update({f"ars_crawl_{k}": v for k, v in crawl.items()})
         rows.append(row)
     return rows
 
 
-def paired_vs(members: list[dict[str, Any]], a: str, b: str) -> dict[str, float | None]:
-    """a − b per evaluation episode on the same seed (common random numbers), pooled over the cells
-    of a grid point: mean and 95 % CI half-width of the return, energy (both across) and delay."""
-    diffs: dict[str, list[float]] = {"return": [], "energy_wh": [], "delay_s": []}
-    for m in members:
-        if a not in m["controllers"] or b not in m["controllers"]:
-            continue
-        theirs = {e["seed"]: e for e in m["controllers"][b].get("episodes", [])}
-        for e in m["controllers"][a].get("episodes", []):
-            other = theirs.get(e["seed"])
-            if other is None:
-                continue
-            diffs["return"].append(e["return"] - other["return"])
-            diffs["delay_s"].append(e["delay_per_vehicle_s"] - other["delay_per_vehicle_s"])
-            if evaluation.crossed(e) and evaluation.crossed(other):
-                diffs["energy_wh"].append(e["energy_per_vehicle_wh"] - other["energy_per_vehicle_wh"])
+def versus_over_seeds(members: list[dict[str, Any]], a: str, b: str) -> dict[str, Any]:
+    """a against a fixed controller b at one grid point, the training seed as the unit: the paired
+    differences per training seed then over seeds (seed_stats.paired_over_seeds), P(a's run returns more
+    than b) with its bootstrap CI, and the verdict on the return."""
+    out = seed_stats.paired_over_seeds(members, a, b)
+    p = seed_stats.probability_of_improvement(seed_stats.seed_means(members, a, "return"),
+                                              seed_stats.seed_means(members[:1], b, "return"))
+    out.update({f"p_{a}_over_{b}": p["p"], f"p_{a}_over_{b}_lo": p["lo"], f"p_{a}_over_{b}_hi": p["hi"]})
+    out[f"{a}_vs_{b}_verdict"] = seed_stats.verdict(out[f"{a}_minus_{b}_return"], out[f"{a}_minus_{b}_return_ci95"],
+                                                    out[f"{a}_minus_{b}_seeds"], a.upper(), b.upper())
+    return out
+
+
+def paired_one_policy(cell: dict[str, Any], a: str, b: str) -> dict[str, float | None]:
+    """a − b per evaluation episode on the same seed (common random numbers) within ONE cell (one fixed
+    policy): mean and 95 % CI half-width of the return, energy (both across) and delay over its test seeds.
+    Across several training seeds use seed_stats.paired_over_seeds: their episodes are not independent."""
     out: dict[str, float | None] = {}
-    for key, values in diffs.items():
+    for key, values in seed_stats.paired_per_seed(cell, a, b).items():
         st = evaluation.spread(values)
         out[f"{a}_minus_{b}_{key}"], out[f"{a}_minus_{b}_{key}_ci95"] = st["mean"], st["ci95"]
     return out
@@ -456,15 +461,20 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
         return "\n".join([*lines, "", f"Mean over training seeds, evaluated on the {sweep.split} seeds."]) + "\n"
     head = axes + ["seeds"]
     emissions = any(f"{c}_fuel_g" in row for row in rows for c in sweep.controllers)
+    stops = any(row.get(f"{c}_stops") is not None for row in rows for c in sweep.controllers)
     for c in sweep.controllers:
-        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)", f"{c} cut"]
+        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)"] + ([f"{c} stops/veh"] if stops else []) + [f"{c} cut"]
         if emissions:
             head += [f"{c} fuel/veh (g)", f"{c} CO2/veh (g)"]
         if c != "idm" and "idm" in sweep.controllers:
             head += [f"{c} energy saved", f"{c} delay saved"]
     paired = "ars" in sweep.controllers and "glosa" in sweep.controllers
+    crawl = any(row.get("ars_crawl_k") is not None for row in rows)
+    if crawl:
+        head += ["ARS crawls (seeds)"]
     if paired:
-        head += ["ARS − GLOSA return", "ARS − GLOSA energy (Wh)", "ARS − GLOSA delay (s)"]
+        head += ["ARS − GLOSA return", "ARS − GLOSA energy (Wh)", "ARS − GLOSA delay (s)", "P(ARS > GLOSA)",
+                 "verdict"]
     lines = [f"# Sweep {sweep.name}", "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
 
     def fmt(x: Any, pct: bool = False) -> str:
@@ -478,19 +488,55 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
         cells = [fmt(row[a]) for a in axes] + [str(row["training_seeds"])]
         for c in sweep.controllers:
             cut = row.get(f"{c}_cut_episodes") or 0
-            cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s")), str(cut)]
+            cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s"))]
+            cells += [fmt(row.get(f"{c}_stops"))] if stops else []
+            cells.append(str(cut))
             if emissions:
                 cells += [fmt(row.get(f"{c}_fuel_g")), fmt(row.get(f"{c}_co2_g"))]
             if c != "idm" and "idm" in sweep.controllers:
                 cells += [fmt(row.get(f"{c}_{m}_saved_pct"), pct=True) for m in ("energy", "delay")]
+        if crawl:
+            cells.append(crawl_text(row))
         if paired:
-            for key in ("return", "energy_wh", "delay_s"):
-                diff = f"ars_minus_glosa_{key}"
-                cells.append(evaluation.signed(row.get(diff), row.get(f"{diff}_ci95")))
+            cells += versus_cells(row, "ars", "glosa")
         lines.append("| " + " | ".join(cells) + " |")
-    lines += ["", f"Evaluated on the {sweep.split} seeds. † some episodes did not end with the platoon across "
+    lines += ["", f"Evaluated on the {sweep.split} seeds; each controller's columns: the mean over training seeds "
+              "of each run's mean over those episodes. † some episodes did not end with the platoon across "
               "(the cut column): energy is over the others only."]
+    if crawl:
+        lines.append(CRAWL_NOTE)
     if paired:
-        lines.append("ARS − GLOSA: paired differences per evaluation seed (mean ± 95 % CI); a positive return "
-                     "and negative energy or delay favour ARS.")
+        lines.append(VERSUS_NOTE.format(a="ARS", b="GLOSA"))
     return "\n".join(lines) + "\n"
+
+
+CRAWL_NOTE = (f"ARS crawls: training seeds whose delay per vehicle exceeds IDM's by more than "
+              f"{seed_stats.CRAWL_MARGIN_S:.0f} s, out of all, with the 95 % Wilson interval of that fraction.")
+VERSUS_NOTE = ("{a} − {b}: per training seed the mean paired difference over the evaluation seeds, then the mean "
+               "± 95 % t CI over the training seeds; ¹ one training seed: the CI is over its evaluation seeds, the "
+               "variation of one fixed policy, and no claim about the learner. P({a} > {b}): the share of training "
+               "seeds whose mean return beats {b}'s (Agarwal et al. 2021), with its 95 % Wilson interval. "
+               "Verdict on the return: who is ahead beyond the CI over training seeds, else level; not established "
+               "with one training seed. A positive return and negative energy or delay favour {a}.")
+
+
+def crawl_text(row: dict[str, Any], prefix: str = "ars") -> str:
+    """"k/n [lo–hi]": the runs that crawl (seed_stats.crawl_fraction), with the Wilson interval."""
+    k, n = row.get(f"{prefix}_crawl_k"), row.get(f"{prefix}_crawl_n")
+    if k is None:
+        return "–"
+    return f"{k}/{n} [{row[f'{prefix}_crawl_lo']:.2f}–{row[f'{prefix}_crawl_hi']:.2f}]"
+
+
+def versus_cells(row: dict[str, Any], a: str, b: str) -> list[str]:
+    """The paired columns of versus_over_seeds: return, energy, delay, P(improvement), verdict."""
+    one = row.get(f"{a}_minus_{b}_seeds") == 1
+    cells = []
+    for key in ("return", "energy_wh", "delay_s"):
+        diff = f"{a}_minus_{b}_{key}"
+        ci = row.get(f"{diff}_ci95_one_policy") if one else row.get(f"{diff}_ci95")
+        cells.append(evaluation.signed(row.get(diff), ci) + (" ¹" if one and row.get(diff) is not None else ""))
+    p = row.get(f"p_{a}_over_{b}")
+    cells.append("–" if p is None else f"{p:.2f} [{row[f'p_{a}_over_{b}_lo']:.2f}–{row[f'p_{a}_over_{b}_hi']:.2f}]")
+    cells.append(row.get(f"{a}_vs_{b}_verdict") or "–")
+    return cells

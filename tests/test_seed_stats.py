@@ -1,0 +1,136 @@
+"""The training seed as the unit of a claim (issue 32): per-seed paired differences, the CI over training
+seeds, P(improvement), the crawl fraction, and the tables that print them — checked by hand on small tables
+whose pooled and per-seed CIs disagree."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+import numpy as np
+import pytest
+
+from ars_dist.experiments import report, results_tables, seed_stats, sweep
+
+GLOSA = [-100.0, -110.0, -90.0, -120.0]  # one fixed controller on test seeds 1…4
+ARS = [[-80.0, -95.0, -70.0, -100.0],  # training seed 0: paired differences 20, 15, 20, 20 → 18.75
+       [-90.0, -100.0, -85.0, -105.0],  # seed 1: 10, 10, 5, 15 → 10
+       [-105.0, -105.0, -95.0, -111.0]]  # seed 2: −5, 5, −5, 9 → 1
+ARS_DELAY = [70.0, 119.0, 161.0]  # per training seed; IDM's is 60 s, so only seed 2 crawls (> 120 s)
+
+
+def _episode(seed: int, ret: float, delay: float = 60.0, ended: str = "crossed", energy: float = 40.0) -> dict:
+    return {"seed": seed, "return": ret, "energy_per_vehicle_wh": energy, "delay_per_vehicle_s": delay,
+            "stops_per_vehicle": 0.5, "ended_by": ended}
+
+
+def _result(episodes: list[dict[str, Any]]) -> dict[str, Any]:
+    across = [e for e in episodes if e["ended_by"] == "crossed"]
+    out: dict[str, Any] = {"episodes": episodes, "cut_episodes": len(episodes) - len(across), "stats": {}}
+    for key in ("return", "delay_per_vehicle_s", "stops_per_vehicle", "energy_per_vehicle_wh"):
+        members = across if key == "energy_per_vehicle_wh" else episodes
+        out[key] = float(np.mean([e[key] for e in members]))
+        out["stats"][key] = seed_stats.mean_ci([e[key] for e in members])
+    return out
+
+
+def _cells(cut_seed: int | None = None) -> list[dict[str, Any]]:
+    """3 training seeds × 4 test seeds of ARS against GLOSA and IDM (one weights grid point)."""
+    glosa = _result([_episode(j + 1, r) for j, r in enumerate(GLOSA)])
+    idm = _result([_episode(j + 1, r - 50.0) for j, r in enumerate(GLOSA)])
+    cells = []
+    for seed, (returns, delay) in enumerate(zip(ARS, ARS_DELAY, strict=True)):
+        episodes = [_episode(j + 1, r, delay, "horizon" if seed == cut_seed and j == 0 else "crossed")
+                    for j, r in enumerate(returns)]
+        cells.append({"cell": f"weights=energy6.0-delay1.0__seed={seed}",
+                      "values": {"mdp.weights": {"energy": 6.0, "delay": 1.0}, "seed": seed},
+                      "seeds": [1, 2, 3, 4], "split": "test",
+                      "controllers": {"ars": _result(episodes), "idm": idm, "glosa": glosa}})
+    return cells
+
+
+SPEC: Any = SimpleNamespace(name="hand", controllers=["ars", "idm", "glosa"], split="test")
+
+
+def test_the_ci_over_training_seeds_equals_a_hand_computation_and_not_the_pooled_one() -> None:
+    row = sweep.table_rows(SPEC, _cells())[0]
+    # per-seed means 18.75, 10, 1: mean 29.75 / 3 = 9.9167, sample std 8.8753, t(0.975, 2) = 4.303,
+    # CI = 4.303 · 8.8753 / √3 = 22.05: the learner is level with GLOSA
+    assert row["ars_minus_glosa_return"] == pytest.approx(9.916667, abs=1e-5)
+    assert row["ars_minus_glosa_return_ci95"] == pytest.approx(22.0492, abs=1e-3)
+    assert row["ars_minus_glosa_seeds"] == 3 and row["ars_vs_glosa_verdict"] == "level"
+    text = sweep.markdown(SPEC, [row])
+    assert "| +9.92 ± 22.05 |" in text
+    # pooled as if the 12 pairs were independent: std 8.7952, t(0.975, 11) = 2.201 → ± 5.59, "beyond the CI"
+    assert "5.59" not in text
+
+
+def test_probability_of_improvement_and_the_crawl_fraction_by_hand() -> None:
+    row = sweep.table_rows(SPEC, _cells())[0]
+    # ARS's per-seed mean returns −86.25, −95, −104 are all above GLOSA's −105: P = 3/3, Wilson [0.4385, 1]
+    assert (row["p_ars_over_glosa"], row["p_ars_over_glosa_hi"]) == (1.0, 1.0)
+    assert row["p_ars_over_glosa_lo"] == pytest.approx(0.438503, abs=1e-6)
+    # delays 70, 119, 161 s against IDM's 60 + 60: one crawl in three, Wilson [0.0615, 0.7923]
+    assert (row["ars_crawl_k"], row["ars_crawl_n"]) == (1, 3)
+    assert (row["ars_crawl_lo"], row["ars_crawl_hi"]) == pytest.approx((0.061492, 0.792340), abs=1e-6)
+    assert "| 1/3 [0.06–0.79] |" in sweep.markdown(SPEC, [row])
+
+
+def test_two_learners_welch_and_the_bootstrap_probability_by_hand() -> None:
+    # means 2 and 1.25; s²/n = 1/3 and 1.5625; Welch df = 1.8958² / ((1/3)²/2 + 1.5625²/1) = 1.439 → t(1)
+    diff = seed_stats.welch([1.0, 2.0, 3.0], [2.5, 0.0])
+    assert diff["mean"] == 0.75 and diff["df"] == pytest.approx(1.43942, abs=1e-4)
+    assert diff["ci95"] == pytest.approx(12.706 * np.sqrt(1 / 3 + 1.5625), abs=1e-9)
+    # 4 of the 6 pairs have x > y
+    p = seed_stats.probability_of_improvement([1.0, 2.0, 3.0], [2.5, 0.0])
+    assert p["p"] == pytest.approx(4 / 6) and 0.0 <= p["lo"] <= p["p"] <= p["hi"] <= 1.0
+    assert seed_stats.welch([1.0, 2.0], [3.0])["ci95"] is None  # one run of a learner: no CI
+    assert seed_stats.verdict(-2.0, None, 1, "ARS", "PPO") == "not established (1 training seed)"
+
+
+def test_one_training_seed_prints_the_ci_of_one_fixed_policy_marked_and_no_verdict() -> None:
+    row = sweep.table_rows(SPEC, _cells()[:1])[0]
+    assert row["ars_minus_glosa_return_ci95"] is None
+    # seed 0's pairs 20, 15, 20, 20: std 2.5, 3.182 · 2.5 / 2 = 3.98
+    assert row["ars_minus_glosa_return_ci95_one_policy"] == pytest.approx(3.182 * 2.5 / 2)
+    text = sweep.markdown(SPEC, [row])
+    assert "| +18.75 ± 3.98 ¹ |" in text and "not established (1 training seed)" in text
+
+
+def test_a_cut_episode_shows_in_the_cut_column_and_a_dagger_in_every_table(tmp_path: Path) -> None:
+    cells = _cells(cut_seed=1)
+    row = sweep.table_rows(SPEC, cells)[0]
+    line = sweep.markdown(SPEC, [row]).splitlines()[4]
+    assert row["ars_cut_episodes"] == 1 and " †" in line.split(" | ")[2] and line.split(" | ")[5] == "1"
+    (tmp_path / "s.json").write_text(json.dumps({"sweep": "hand", "cells": cells}))
+    versus = results_tables.render("versus", "s.json", tmp_path).splitlines()
+    seed1 = next(r for r in versus if r.startswith("| weights 6/1, seed 1 |"))
+    assert seed1.split(" | ")[4].endswith(" †") and seed1.split(" | ")[12] == "1/0"
+    per_seed = results_tables.render("per_seed", "s.json", tmp_path).splitlines()
+    assert per_seed[3].split(" | ")[2].endswith(" †") and per_seed[3].split(" | ")[4] == "1"
+    paper = results_tables.render("paper", "s.json", tmp_path).splitlines()[2].split(" | ")
+    assert paper[4].endswith(" †") and paper[5] == "1"
+    # the contexts table: one generalist evaluated in one context, against a specialist per seed
+    for name in ("generalist", "specialists"):
+        (tmp_path / "ctx" / name).mkdir(parents=True)
+    general = [{**c, "evaluated_in": {"ctx": {"overrides": {}, "controllers": c["controllers"]}}} for c in cells]
+    special = [{**c, "values": {"seed": c["values"]["seed"]}, "controllers": _cells()[i]["controllers"]}
+               for i, c in enumerate(cells)]
+    for cell in general + special:
+        cell["provenance"] = {"wall_s": 1.0}
+    (tmp_path / "ctx/generalist/results.json").write_text(json.dumps({"cells": general}))
+    (tmp_path / "ctx/specialists/results.json").write_text(json.dumps({"cells": special}))
+    ctx = results_tables.render("contexts", "ctx", tmp_path).splitlines()[2].split(" | ")
+    assert ctx[1].endswith(" †") and not ctx[4].endswith(" †") and ctx[-2] == "1 / 0"
+
+
+def test_fig10_band_is_over_training_seeds_for_a_learner_and_over_episodes_for_a_fixed_controller() -> None:
+    cells = _cells()
+    (ratio, ars), = report.weight_series(cells, "ars", "return")
+    means = [float(np.mean(r)) for r in ARS]
+    assert ratio == 6.0 and ars["mean"] == pytest.approx(np.mean(means))
+    assert ars["ci95"] == pytest.approx(4.303 * np.std(means, ddof=1) / np.sqrt(3))
+    (_, glosa), = report.weight_series(cells, "glosa", "return")
+    assert glosa["ci95"] == pytest.approx(3.182 * np.std(GLOSA, ddof=1) / 2)  # its 4 episodes, not 3 copies
