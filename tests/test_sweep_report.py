@@ -241,13 +241,14 @@ def test_paired_differences_vs_glosa_by_hand() -> None:
 
 
 def test_weight_curves_from_the_committed_table3(tmp_path) -> None:
-    """Fig. 10 from results/table3_seed0: the series are the table's numbers, sorted by ω1/ω2."""
-    doc = json.loads((Path(__file__).resolve().parents[1] / "results/table3_seed0/results.json").read_text())
+    """Fig. 10 from results/table3: the series are the table's numbers (ARS over its 3 training seeds),
+    sorted by ω1/ω2."""
+    doc = json.loads((Path(__file__).resolve().parents[1] / "results/table3/results.json").read_text())
     ars = report.weight_series(doc["cells"], "ars", "energy_per_vehicle_wh")
     assert [r for r, _ in ars] == sorted(r for r, _ in ars) and len(ars) == 11
     assert ars[0][0] == pytest.approx(1 / 6) and ars[-1][0] == 6.0
-    assert ars[-1][1]["mean"] == pytest.approx(31.52, abs=0.005)  # the table's ω 6/1 row
-    assert ars[-1][1]["ci95"] == pytest.approx(0.21, abs=0.005)
+    assert ars[-1][1]["mean"] == pytest.approx(39.96, abs=0.005)  # the table's ω 6/1 row
+    assert ars[-1][1]["ci95"] == pytest.approx(1.71, abs=0.005)  # over the 3 training seeds
     delay = dict(report.weight_series(doc["cells"], "glosa", "delay_per_vehicle_s"))
     assert delay[1.0]["mean"] == pytest.approx(61.41, abs=0.005)
     report.weight_curves(doc["cells"], ["ars", "idm", "glosa"], tmp_path / "weights.png")

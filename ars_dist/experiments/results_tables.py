@@ -86,7 +86,8 @@ def _point(values: dict[str, Any]) -> str:
     for key, value in values.items():
         if key == "seed":
             continue
-        text = "/".join(f"{v:g}" for v in value.values()) if isinstance(value, dict) else str(value)
+        text = ("/".join(f"{v:g}" if isinstance(v, (int, float)) else str(v) for v in value.values())
+                if isinstance(value, dict) else str(value))
         parts.append(f"{key.split('.')[-1]} {text}")
     return ", ".join(parts)
 
@@ -169,6 +170,28 @@ def _versus_seeds_row(members: list[dict[str, Any]], a: str, b: str) -> str:
 
 def _num(x: float | None, digits: int = 2) -> str:
     return "–" if x is None else f"{x:.{digits}f}"
+
+
+def pooling_table(*paths: Path) -> str:
+    """Why the training seed is the unit: per grid point of each sweep, ARS − GLOSA's return with the pairs
+    of every training seed pooled as if independent (the pooled t CI earlier versions printed) beside the
+    per-seed means' CI over training seeds, and the verdict each gives."""
+    lines = ["| sweep | grid point | training seeds × test seeds | pooled: ARS − GLOSA return | pooled verdict "
+             "| over training seeds: ARS − GLOSA return | verdict |", "|---|---|---|---:|---|---:|---|"]
+    for path in paths:
+        for _grid, members in sweep_mod.by_grid_point(_load(path)["cells"]):
+            pooled = [d for m in members for d in seed_stats.paired_per_seed(m, "ars", "glosa")["return"]]
+            flat = seed_stats.mean_ci(pooled)
+            over = seed_stats.paired_over_seeds(members, "ars", "glosa")
+            mean, ci = over["ars_minus_glosa_return"], over["ars_minus_glosa_return_ci95"]
+            lines.append(f"| {path.parent.name} | {_point(members[0]['values']) or '–'} | {len(members)} × "
+                         f"{len(pooled) // max(1, len(members))} | {evaluation.signed(flat['mean'], flat['ci95'])} | "
+                         f"{seed_stats.verdict(flat['mean'], flat['ci95'], 2, 'ARS', 'GLOSA')} | "
+                         f"{evaluation.signed(mean, ci)} | "
+                         f"{seed_stats.verdict(mean, ci, over['ars_minus_glosa_seeds'], 'ARS', 'GLOSA')} |")
+    lines += ["", "Pooled: every (training seed, test seed) pair as one sample, t CI over all of them — what this "
+              "README printed before; over training seeds: each seed's mean paired difference, t CI over the seeds."]
+    return "\n".join(lines)
 
 
 def sweep_table(path: Path) -> str:
@@ -564,7 +587,8 @@ def paper_table(path: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS = {"paper": paper_table, "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
+KINDS = {"paper": paper_table, "pooling": pooling_table,
+         "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table}
