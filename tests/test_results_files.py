@@ -314,3 +314,60 @@ def test_the_results_index_names_every_folder_and_only_files_that_exist() -> Non
         if row.startswith("| ") and not row.startswith("| paper |") and not row.startswith("| what |"):
             section = row.rstrip(" |").rsplit(" | ", 1)[1]
             assert any(h.startswith(section) for h in headings), f"no README section '{section}'"
+
+
+# Sweeps published before cells kept their policy: being retrained from the issue-32 queue (the README says
+# so beside each). A folder leaves this list when its policies land; the test then holds it like the others.
+POLICIES_AWAITING_RETRAINING = {"results/ablation", "results/alpha", "results/directions",
+                                "results/directions_linear", "results/seeds", "results/table3_residual"}
+FIXED_CONTROLLERS = {"idm", "glosa", "sumo_idm"}
+
+
+def missing_policies(root: Path) -> dict[str, list[str]]:
+    """Per results folder, the evaluated policies it names but does not hold: a sweep cell that evaluated ARS
+    without its `policy.npz`; an `eval.json` whose command names a run, policy or `--policy LABEL=FILE` that
+    is not in the repository (a run folder is published as the eval.json's own folder)."""
+    missing: dict[str, list[str]] = {}
+    for results in sorted(root.glob("results/**/results.json")):
+        for cell in json.loads(results.read_text())["cells"]:
+            if "ars" in cell["controllers"] and not (results.parent / "cells" / cell["cell"] / "policy.npz").is_file():
+                missing.setdefault(str(results.parent.relative_to(root)), []).append(cell["cell"])
+    for doc_path in sorted(root.glob("results/**/eval.json")):
+        doc = json.loads(doc_path.read_text())
+        command = doc.get("provenance", {}).get("command", [])
+        files = [value.split("=", 1)[1] for flag, value in zip(command, command[1:], strict=False)
+                 if flag == "--policy"]
+        learned = set(doc["controllers"]) - FIXED_CONTROLLERS
+        if "ars" in learned:  # the positional RUN_DIR|POLICY: published beside the eval.json, or named in place
+            target = command[command.index("eval") + 1]
+            files.append(target if target.startswith("results/") else str((doc_path.parent / "policy.npz")
+                                                                          .relative_to(root)))
+        if len(files) < len(learned):
+            missing.setdefault(str(doc_path.parent.relative_to(root)), []).append("a controller without a policy file")
+        absent = [f for f in files if not (root / f).exists()]
+        if absent:
+            missing.setdefault(str(doc_path.parent.relative_to(root)), []).extend(absent)
+    return missing
+
+
+def test_every_results_folder_holds_the_policies_it_evaluated() -> None:
+    missing = missing_policies(REPO)
+    unexpected = {k: v for k, v in missing.items() if k not in POLICIES_AWAITING_RETRAINING}
+    assert not unexpected, unexpected
+    landed = POLICIES_AWAITING_RETRAINING - set(missing)
+    assert not landed, f"{sorted(landed)} now hold their policies: take them off POLICIES_AWAITING_RETRAINING"
+
+
+def test_a_results_folder_without_its_policy_fails_the_check(tmp_path: Path) -> None:
+    cell = tmp_path / "results/s/cells/seed=0"
+    cell.mkdir(parents=True)
+    (tmp_path / "results/s/results.json").write_text(json.dumps(
+        {"cells": [{"cell": "seed=0", "controllers": {"ars": {}, "idm": {}}}]}))
+    assert missing_policies(tmp_path) == {"results/s": ["seed=0"]}
+    (cell / "policy.npz").write_bytes(b"x")
+    assert missing_policies(tmp_path) == {}
+    run = tmp_path / "results/e"
+    run.mkdir()
+    (run / "eval.json").write_text(json.dumps({"controllers": {"ppo": {}, "glosa": {}}, "provenance": {"command": [
+        "ars-dist", "eval", "configs/quickstart.yaml", "--policy", "ppo=results/e/ppo.npz", "--controllers", "ppo"]}}))
+    assert missing_policies(tmp_path) == {"results/e": ["results/e/ppo.npz"]}
