@@ -198,3 +198,14 @@ def test_residual_policy_at_zero_is_glosa(make_env) -> None:
         assert residual["vehicles"] == glosa["vehicles"] and r_res == r_glosa
         _, idm = _episode(env, seed, mode="idm")
         assert glosa["energy_per_vehicle_wh"] < idm["energy_per_vehicle_wh"]  # so GLOSA really acted
+
+
+def test_a_stop_is_counted_once_and_the_time_standing_step_by_step() -> None:
+    from ars_workers.platoon.accounting import VehicleLedger
+
+    veh = VehicleLedger(vid="h1", scheduled_depart=0.0)
+    # inserted standing (0.2 s), moves off, creeps to a red (0.5 m/s is not moving again), stands 0.3 s, leaves
+    for speed in (0.0, 0.0, 5.0, 8.0, 0.5, 0.05, 0.0, 0.0, 0.5, 0.05, 3.0):
+        veh.count_stop(speed, 0.1)
+    assert veh.stops == 1  # the creep below MOVING_SPEED does not make the second standstill a new stop
+    assert veh.stopped_s == pytest.approx(0.6)  # 6 steps below STOP_SPEED: 2 at insertion, 3 at the red, 1 after

@@ -30,7 +30,7 @@ def split_seeds(config: Config, split: str, episodes: int) -> list[int]:
 
 
 METRICS = ("energy_per_vehicle_wh", "delay_per_vehicle_s", "energy_total_wh", "stops_per_vehicle", "return",
-           "fuel_per_vehicle_g", "co2_per_vehicle_g")
+           "fuel_per_vehicle_g", "co2_per_vehicle_g", "stopped_per_vehicle_s")
 # The energy of a platoon that never got across is that of a platoon still short of the line, not a saving:
 # these means are over the episodes that ended with the platoon across only.
 CROSSED_ONLY = ("energy_per_vehicle_wh", "energy_total_wh", "fuel_per_vehicle_g", "co2_per_vehicle_g")
@@ -45,11 +45,12 @@ def _episode(info: dict[str, Any]) -> dict[str, Any]:
         "delay_per_vehicle_s": info.get("delay_per_vehicle_s"),
         "energy_total_wh": info.get("energy_total_wh"),
         "stops_per_vehicle": info.get("stops_per_vehicle"),
+        "stopped_per_vehicle_s": info.get("stopped_per_vehicle_s"),
         "fuel_per_vehicle_g": info.get("fuel_per_vehicle_g"),
         "co2_per_vehicle_g": info.get("co2_per_vehicle_g"),
         "return": info["total_return"],
         "ended_by": info.get("ended_by"),
-        "vehicles": [{k: v[k] for k in (*VEHICLE_KEYS, "stops", "powertrain", "fuel_g", "co2_g") if k in v}
+        "vehicles": [{k: v[k] for k in (*VEHICLE_KEYS, "stops", "stopped_s", "powertrain", "fuel_g", "co2_g") if k in v}
                      for v in info.get("vehicles", [])],
     }
 
@@ -177,11 +178,14 @@ def markdown_table(results: dict[str, dict[str, Any]]) -> str:
                           *(f"| {name} | {_pm(res, 'return', 1)} | {len(res['episodes'])} |"
                             for name, res in results.items())])
     emissions = has_emissions(results)
+    stopped = any(res.get("stopped_per_vehicle_s") is not None for res in results.values())  # newer files
     lines = [
         "| controller | delay per vehicle (s) | energy per vehicle (Wh) | energy saved vs IDM | stops per vehicle "
-        "| platoon energy (Wh) | return | episodes | cut (not across) |"
+        + ("| time stopped per vehicle (s) " if stopped else "")
+        + "| platoon energy (Wh) | return | episodes | cut (not across) |"
         + (" fuel per vehicle (g) | CO2 per vehicle (g) |" if emissions else ""),
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|" + ("---:|---:|" if emissions else ""),
+        "|---|---:|---:|---:|---:|" + ("---:|" if stopped else "") + "---:|---:|---:|---:|"
+        + ("---:|---:|" if emissions else ""),
     ]
     for name, res in results.items():
         imp = res.get("improvement_vs_idm_pct", {}).get("energy_per_vehicle_wh")
@@ -192,7 +196,8 @@ def markdown_table(results: dict[str, dict[str, Any]]) -> str:
         lines.append(
             f"| {name}{mark} | {_pm(res, 'delay_per_vehicle_s')} | {_pm(res, 'energy_per_vehicle_wh')} | "
             f"{'–' if imp is None else f'{imp:.1f}%'} | {_fmt(res.get('stops_per_vehicle'))} | "
-            f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {len(res['episodes'])} | "
+            + (f"{_fmt(res.get('stopped_per_vehicle_s'), 1)} | " if stopped else "")
+            + f"{_fmt(res.get('energy_total_wh'), 1)} | {_fmt(res['return'], 1)} | {len(res['episodes'])} | "
             f"{_cut(res['episodes'])} |"
             + (f" {_pm(res, 'fuel_per_vehicle_g')} | {_pm(res, 'co2_per_vehicle_g')} |" if emissions else "")
         )

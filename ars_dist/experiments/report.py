@@ -122,8 +122,10 @@ def _time_space_panel(ax, name: str, info: dict[str, Any], lane_length: float):
                  lane_length) for r in records]
     for (ta, state, line), (tb, _s, _l) in zip(bars, bars[1:], strict=False):
         ax.plot([ta, tb], [line, line], color=_SIGNAL_COLOURS[state], lw=5, solid_capstyle="butt")
+    standing = ("" if info.get("stops_per_vehicle") is None else f", {info['stops_per_vehicle']:.2f} stops/veh") + (
+        "" if info.get("stopped_per_vehicle_s") is None else f", stood {info['stopped_per_vehicle_s']:.1f} s/veh")
     ax.set_title(f"{name}: energy {info['energy_per_vehicle_wh']:.1f} Wh/veh, "
-                 f"delay {info['delay_per_vehicle_s']:.1f} s/veh", fontsize=9)
+                 f"delay {info['delay_per_vehicle_s']:.1f} s/veh{standing}", fontsize=8)
     ax.set_xlabel("time since the platoon entered (s)")
     ax.grid(alpha=0.3)
     return scatter

@@ -321,7 +321,7 @@ def table_rows(sweep: Sweep, results: list[dict[str, Any]]) -> list[dict[str, An
     """One row per grid point without its training seed: per controller the mean over seeds of the
     per-cell means, and the spread over training seeds."""
     metrics = [("energy_per_vehicle_wh", "energy_wh"), ("delay_per_vehicle_s", "delay_s"),
-               ("stops_per_vehicle", "stops"), ("return", "return")]
+               ("stops_per_vehicle", "stops"), ("stopped_per_vehicle_s", "stopped_s"), ("return", "return")]
     if any(res.get(key) for r in results for res in r["controllers"].values() for key in evaluation.EMISSION_METRICS):
         metrics += [("fuel_per_vehicle_g", "fuel_g"), ("co2_per_vehicle_g", "co2_g")]  # a combustion fleet
     rows = []
@@ -462,8 +462,10 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
     head = axes + ["seeds"]
     emissions = any(f"{c}_fuel_g" in row for row in rows for c in sweep.controllers)
     stops = any(row.get(f"{c}_stops") is not None for row in rows for c in sweep.controllers)
+    stopped = any(row.get(f"{c}_stopped_s") is not None for row in rows for c in sweep.controllers)
     for c in sweep.controllers:
-        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)"] + ([f"{c} stops/veh"] if stops else []) + [f"{c} cut"]
+        head += [f"{c} energy/veh (Wh)", f"{c} delay/veh (s)"] + ([f"{c} stops/veh"] if stops else []) + (
+            [f"{c} stopped/veh (s)"] if stopped else []) + [f"{c} cut"]
         if emissions:
             head += [f"{c} fuel/veh (g)", f"{c} CO2/veh (g)"]
         if c != "idm" and "idm" in sweep.controllers:
@@ -490,6 +492,7 @@ def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
             cut = row.get(f"{c}_cut_episodes") or 0
             cells += [fmt(row.get(f"{c}_energy_wh")) + (" †" if cut else ""), fmt(row.get(f"{c}_delay_s"))]
             cells += [fmt(row.get(f"{c}_stops"))] if stops else []
+            cells += [fmt(row.get(f"{c}_stopped_s"))] if stopped else []
             cells.append(str(cut))
             if emissions:
                 cells += [fmt(row.get(f"{c}_fuel_g")), fmt(row.get(f"{c}_co2_g"))]

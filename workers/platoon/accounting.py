@@ -42,6 +42,7 @@ class VehicleLedger:
     battery_wh: float | None = None
     cross_signal: str = ""
     stops: int = 0
+    stopped_s: float = 0.0  # time standing (below STOP_SPEED) on the road before its stop line
     moving: bool = False
     window_closed: bool = False  # past the energy window (mdp.energy_after_line beyond the stop line)
     odometer_at_cross: float = 0.0
@@ -82,10 +83,13 @@ class VehicleLedger:
     def step_energy_term(self, unit: str) -> float:
         return self.step_co2_g if unit == "co2_g" else self.step_energy_wh
 
-    def count_stop(self, speed: float) -> None:
-        if speed < STOP_SPEED and self.moving:
-            self.stops += 1
-            self.moving = False
+    def count_stop(self, speed: float, dt: float) -> None:
+        """One SUMO step of `dt` s at `speed`: a new stop after having moved, and the time standing."""
+        if speed < STOP_SPEED:
+            self.stopped_s += dt
+            if self.moving:
+                self.stops += 1
+                self.moving = False
         elif speed >= MOVING_SPEED:
             self.moving = True
 
@@ -143,6 +147,6 @@ def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_l
             "queued_fuel_g": veh.queued_fuel_g,
             "scheduled_depart_s": veh.scheduled_depart,
             "cross_s": cross, "crossed": crossed, "battery_wh": veh.battery_wh,
-            "cross_signal": veh.cross_signal, "stops": veh.stops,
+            "cross_signal": veh.cross_signal, "stops": veh.stops, "stopped_s": veh.stopped_s,
         })
     return reward, rows

@@ -546,7 +546,7 @@ class PlatoonEnv:
             self._meter(veh)
             if sim.vehicle.getAcceleration(veh.vid) < -decel_limit - 1e-6:
                 ep.emergency_brakes += 1
-            veh.count_stop(sim.vehicle.getSpeed(veh.vid))
+            veh.count_stop(sim.vehicle.getSpeed(veh.vid), self.dt)
             if self._advance(veh, now):
                 veh.cross = now
                 veh.cross_signal = link_state
@@ -669,6 +669,7 @@ class PlatoonEnv:
             "co2_per_vehicle_g": sum(r["co2_g"] for r in rows) / count,
             "delay_per_vehicle_s": sum(r["delay_s"] for r in rows) / count,
             "stops_per_vehicle": sum(r["stops"] for r in rows) / count,
+            "stopped_per_vehicle_s": sum(r["stopped_s"] for r in rows) / count,
             "sumo_overrides": ep.overrides,
             "emergency_brakes": ep.emergency_brakes,
             "teleports": ep.teleports,
