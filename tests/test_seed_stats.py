@@ -134,3 +134,30 @@ def test_fig10_band_is_over_training_seeds_for_a_learner_and_over_episodes_for_a
     assert ars["ci95"] == pytest.approx(4.303 * np.std(means, ddof=1) / np.sqrt(3))
     (_, glosa), = report.weight_series(cells, "glosa", "return")
     assert glosa["ci95"] == pytest.approx(3.182 * np.std(GLOSA, ddof=1) / 2)  # its 4 episodes, not 3 copies
+
+
+def _eval_doc(controllers: dict[str, Any], seeds: list[int]) -> dict[str, Any]:
+    config = json.loads((Path(__file__).resolve().parents[1] / "results/quickstart/eval.json").read_text())["config"]
+    return {"seeds": seeds, "config": config, "controllers": controllers}
+
+
+def test_the_headline_table_over_training_seeds_and_its_fixed_controllers(tmp_path: Path) -> None:
+    cells = _cells()
+    seeds = [1, 2, 3, 4]
+    quick = {"ars": cells[0]["controllers"]["ars"], "idm": cells[0]["controllers"]["idm"],
+             "glosa": cells[0]["controllers"]["glosa"]}
+    (tmp_path / "quickstart.json").write_text(json.dumps(_eval_doc(quick, seeds)))
+    for seed, cell in enumerate(cells):
+        doc = _eval_doc({"ars": cell["controllers"]["ars"]}, seeds)
+        (tmp_path / f"table2-s{seed}.json").write_text(json.dumps(doc))
+    lines = results_tables.headline_table(tmp_path).splitlines()[2:6]
+    rows = {tuple(r.split(" | ")[:2]): r.split(" | ") for r in lines}
+    learner = rows[("| table2", "ars")]
+    assert learner[2] == "3" and learner[9] == "+9.92 ± 22.05" and learner[11] == "level |"  # as by hand above
+    one = rows[("| quickstart", "ars")]
+    assert one[2] == "1" and one[9] == "+18.75 ± 3.98 ¹" and one[11] == "not established (1 training seed) |"
+    assert rows[("| quickstart", "glosa")][2] == "–"
+    other = _eval_doc({"ars": cells[1]["controllers"]["ars"]}, [1, 2, 3, 5])
+    (tmp_path / "table2-s1.json").write_text(json.dumps(other))
+    with pytest.raises(ValueError, match="table2-s1.json is not on the seeds, scenario and MDP of the others"):
+        results_tables.headline_table(tmp_path)

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist.experiments import evaluation, sweep
+from ars_dist.experiments import evaluation, seed_stats, sweep
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store.run_files import METRICS_FILE, POLICY_FILE, PolicySnapshot, RunDir, load_snapshot
 
@@ -213,7 +213,6 @@ def distributions(groups: dict[str, list[dict[str, Any]]], controllers: list[str
     plt.close(fig)
 
 
-FIXED_CONTROLLERS = ("idm", "glosa", "sumo_idm")  # no training seed: the same episodes in every cell
 
 
 def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> list[tuple[float, dict[str, Any]]]:
@@ -232,7 +231,7 @@ def weight_series(cells: list[dict[str, Any]], controller: str, key: str) -> lis
         episodes = [run for run in episodes if run]
         if not episodes:
             continue
-        if controller in FIXED_CONTROLLERS or len(episodes) == 1:
+        if controller in seed_stats.FIXED_CONTROLLERS or len(episodes) == 1:
             series.append((ratio, evaluation.spread(episodes[0])))
         else:
             series.append((ratio, evaluation.spread([float(np.mean(run)) for run in episodes])))

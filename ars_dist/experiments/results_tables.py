@@ -8,6 +8,7 @@ be (or rewrites them in place). Copying a sweep into results/ is `ars_dist.exper
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 import sys
@@ -192,6 +193,62 @@ def pooling_table(*paths: Path) -> str:
     lines += ["", "Pooled: every (training seed, test seed) pair as one sample, t CI over all of them — what this "
               "README printed before; over training seeds: each seed's mean paired difference, t CI over the seeds."]
     return "\n".join(lines)
+
+
+def headline_table(folder: Path) -> str:
+    """The headline on a fresh test set: every `ars-dist eval --json` file in `folder` (all on the same seeds
+    and scenario), a learner's training seeds as files NAME-sN.json. Per (NAME, controller): its runs, delay,
+    energy, stops and time standing per vehicle, the return, the cut episodes, and against GLOSA the paired
+    difference per training seed then over seeds, P(> GLOSA) and the verdict. A row of one run (and IDM,
+    GLOSA) shows the CI over the test episodes of that one fixed policy (¹)."""
+    docs = {p.stem: _load(p) for p in sorted(folder.glob("*.json"))}
+    if not docs:
+        raise ValueError(f"headline table: no eval --json files in {folder}")
+    first = next(iter(docs.values()))
+    for name, doc in docs.items():
+        same = (doc["seeds"] == first["seeds"] and doc["config"]["scenario"] == first["config"]["scenario"]
+                and sweep_mod.measured_mdp(doc["config"]) == sweep_mod.measured_mdp(first["config"]))
+        if not same:
+            raise ValueError(f"headline table: {folder / name}.json is not on the seeds, scenario and MDP of the "
+                             "others")
+    runs: dict[tuple[str, str], list[dict[str, Any]]] = {}
+    for name, doc in docs.items():
+        group = re.sub(r"-s\d+$", "", name)
+        for controller, res in doc["controllers"].items():
+            runs.setdefault((group, controller), []).append(res)
+    glosa = next((r[0] for (_g, c), r in runs.items() if c == "glosa"), None)
+    lines = ["| policy | controller | training seeds | delay/veh (s) | energy/veh (Wh) | stops/veh | standing/veh (s) "
+             "| return | cut | − GLOSA return | P(> GLOSA) | verdict |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for (group, controller), results in runs.items():
+        members = [{"controllers": {controller: r, **({"glosa": glosa} if glosa else {})}} for r in results]
+        col = functools.partial(_runs_column, results)
+        cut = sum(r.get("cut_episodes", 0) for r in results)
+        versus = ["–", "–", "–"]
+        if glosa is not None and controller not in seed_stats.FIXED_CONTROLLERS:
+            cells = sweep_mod.versus_cells(sweep_mod.versus_over_seeds(members, controller, "glosa"), controller,
+                                           "glosa")
+            versus = [cells[0], cells[3], cells[4]]  # the return, P(> GLOSA), the verdict
+        fixed = controller in seed_stats.FIXED_CONTROLLERS
+        lines.append(f"| {group} | {controller} | {'–' if fixed else len(results)} | "
+                     f"{col('delay_per_vehicle_s')} | {col('energy_per_vehicle_wh')}{' †' if cut else ''} | "
+                     f"{col('stops_per_vehicle')} | {col('stopped_per_vehicle_s', 1)} | {col('return', 1)} | {cut} | "
+                     + " | ".join(versus) + " |")
+    seeds = first["seeds"]
+    lines += ["", f"{len(seeds)} test seeds ({seeds[0]}–{seeds[-1]}), used by no other table. A learner with several "
+              "training seeds: mean ± 95 % CI over its runs (each the mean of its episodes) and, against GLOSA, "
+              "the paired difference per training seed then over seeds; ¹ one run (or a fixed controller): the "
+              "CI over its test episodes, the variation of that one policy. † episodes without the platoon "
+              "across (energy over the others only)."]
+    return "\n".join(lines)
+
+
+def _runs_column(results: list[dict[str, Any]], key: str, digits: int = 2) -> str:
+    """One metric of a controller's runs: over its test episodes for one run (marked ¹), else over the runs."""
+    if len(results) == 1:
+        st = _stats(results[0], key)
+        return _pm(st, digits) + (" ¹" if st and st.get("ci95") is not None else "")
+    return _pm(evaluation.spread([r.get(key) for r in results]), digits)
 
 
 def sweep_table(path: Path) -> str:
@@ -587,7 +644,7 @@ def paper_table(path: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS = {"paper": paper_table, "pooling": pooling_table,
+KINDS = {"paper": paper_table, "pooling": pooling_table, "headline": headline_table,
          "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,

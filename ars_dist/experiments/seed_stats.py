@@ -19,6 +19,7 @@ import numpy as np
 _T95 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160, 2.145,
         2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048,
         2.045, 2.042)
+FIXED_CONTROLLERS = ("idm", "glosa", "sumo_idm")  # rule-based: no training seed, one run
 PAIRED_KEYS = {"return": "return", "energy_wh": "energy_per_vehicle_wh", "delay_s": "delay_per_vehicle_s"}
 CRAWL_MARGIN_S = 60.0  # a run "crawls" when its delay per vehicle exceeds IDM's by more than this
 BOOTSTRAP_REPS = 4000  # resamples for the P(improvement) CI; a fixed RNG seed keeps the tables reproducible
