@@ -88,6 +88,9 @@ CASES = [
     (["sweep", "set.yaml"], "sweep key 'set': Input should be a valid dictionary"),
     (["sweep", "controllers.yaml"], "sweep key 'controllers.0': Input should be 'ars'"),
     (["sweep", "sweepname.yaml"], "sweep key 'name': must be a plain name"),
+    (["sweep", "dupseed.yaml"], "sweep key 'grid.seed': two values give the same cell folder (seed=0)"),
+    (["sweep", "pendulum.yaml"], "sweep key 'controllers': idm need(s) the platoon env, and cell base runs "
+                                 "workers.env gymnasium:Pendulum-v1"),
     (["inspect", QUICKSTART], "is not an .npz file"),
     (["eval", QUICKSTART, "--address", "auto"], "--address auto (RAY_ADDRESS=127.0.0.1:1"),
 ]
@@ -100,7 +103,8 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path: Path, args: l
     (tmp_path / "big.yaml").write_text(BIG_YAML)
     (tmp_path / "a_file").write_text("")
     for name, body in {"parallel": "parallel: x", "set": "set: [1, 2]", "controllers": "controllers: [nope]",
-                       "sweepname": "name: ../x"}.items():
+                       "sweepname": "name: ../x", "dupseed": "grid: {seed: [0, 0]}",
+                       "pendulum": "set: {workers.env: 'gymnasium:Pendulum-v1'}\ncontrollers: [ars, idm]"}.items():
         (tmp_path / f"{name}.yaml").write_text(f"base: {QUICKSTART}\n{body}\n")
     before = sorted(p.name for p in tmp_path.iterdir())
     started = time.monotonic()

@@ -115,6 +115,29 @@ def _sweep_error(path: Path, err: ValidationError) -> str:
     return f"{path}: sweep key '{key}': {msg}"
 
 
+def _check_cells(path: Path, axes: dict[str, list[Any]], cells: list[Cell], controllers: list[str]) -> None:
+    """The whole sweep before its first cell: two cells never share a folder (a value repeated on a grid
+    axis, or two values that name alike), and every controller can drive every cell's env (IDM and GLOSA
+    drive the platoon's ego)."""
+    for key, values in axes.items():
+        names = [_cell_id({key: v}) for v in values]
+        repeated = next((n for n in names if names.count(n) > 1), None)
+        if repeated is not None:
+            raise ConfigError(f"{path}: sweep key 'grid.{key}': two values give the same cell folder ({repeated}); "
+                              "each value may appear once")
+    ids = [c.cell_id for c in cells]
+    clash = next((i for i in ids if ids.count(i) > 1), None)
+    if clash is not None:  # two axes whose keys end alike (ars.step_size, x.step_size)
+        raise ConfigError(f"{path}: sweep key 'grid': the axes {', '.join(axes)} give two cells the folder "
+                          f"cells/{clash}; grid keys must differ in their last part")
+    rule_based = [c for c in controllers if c != "ars"]
+    for cell in cells:
+        if rule_based and not cell.config.workers.runs_platoon:
+            raise ConfigError(f"{path}: sweep key 'controllers': {', '.join(rule_based)} need(s) the platoon env, "
+                              f"and cell {cell.cell_id} runs workers.env {cell.config.workers.env}; use controllers: "
+                              "[ars]")
+
+
 def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] | None = None) -> Sweep:
     data = read_yaml(path, "sweep file")
     if not isinstance(data, dict):
@@ -135,6 +158,7 @@ def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] |
         except ConfigError as err:
             raise ConfigError(f"{path}: grid cell {values}: {err}") from None
         cells.append(Cell(_cell_id(values), values, config))
+    _check_cells(path, axes, cells, list(spec.controllers))
     for label, settings in spec.evaluate_in.items():
         if not NAME_PATTERN.match(label):
             raise ConfigError(f"{path}: evaluate_in label {label!r} must be a plain name")
