@@ -193,6 +193,19 @@ def _writable_file(path: Path, what: str) -> None:
         raise BadInput(f"{what} {path}: not writable")
 
 
+def _not_a_file_read(out: Path, sources: list[Path]) -> None:
+    """`--json` may write beside a run (the main job's `runs/quickstart/eval.json`), never over a file the
+    command reads or the run keeps: its policy, config, metrics or checkpoints."""
+    out = out.resolve()
+    for source in sources:
+        source = source.resolve()
+        kept = ({source / n for n in (run_files.POLICY_FILE, run_files.CONFIG_FILE, run_files.METRICS_FILE)}
+                if source.is_dir() else {source})
+        if out in kept or (source.is_dir() and (source / "checkpoints") in out.parents):
+            what = f"{out.name} of the run {source}" if source.is_dir() else "the policy file"
+            raise BadInput(f"--json {out} would overwrite {what} this command reads; write the evaluation elsewhere")
+
+
 def _check_address(address: str | None) -> None:
     try:
         ray_session.check(address)
@@ -409,6 +422,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     seeds = _eval_seeds(args, config)
     if args.json_out is not None:
         _writable_file(args.json_out, "--json")
+        _not_a_file_read(args.json_out, [target] + [Path(p.split("=", 1)[1]) for p in args.policies])
     _check_env_factory(config)
     _check_address(args.address)
     if args.dry_run:

@@ -70,8 +70,10 @@ class Platoon(_Section):
     @classmethod
     def _size_from_pattern(cls, data: Any) -> Any:
         # the pattern decides the platoon's size (so `--set scenario.platoon.pattern=…` alone is enough)
-        if isinstance(data, dict) and isinstance(data.get("pattern"), str):
-            data = dict(data, hdvs=max(1, len(data["pattern"].split()) - 1))
+        # — only for a pattern of a size the pattern check accepts, so a too-long one is reported as the
+        # pattern's error, not as an `hdvs` the user never set
+        if isinstance(data, dict) and isinstance(data.get("pattern"), str) and 2 <= len(data["pattern"].split()) <= 8:
+            data = dict(data, hdvs=len(data["pattern"].split()) - 1)
         return data
 
     @field_validator("pattern")

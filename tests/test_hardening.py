@@ -88,6 +88,8 @@ CASES = [
     (["sweep", "set.yaml"], "sweep key 'set': Input should be a valid dictionary"),
     (["sweep", "controllers.yaml"], "sweep key 'controllers.0': Input should be 'ars'"),
     (["sweep", "sweepname.yaml"], "sweep key 'name': must be a plain name"),
+    (["train", QUICKSTART, "--set", "scenario.platoon.pattern=C H H H H H H H H"],
+     "scenario.platoon.pattern: must be 2–8 cars"),
     (["sweep", "dupseed.yaml"], "sweep key 'grid.seed': two values give the same cell folder (seed=0)"),
     (["sweep", "pendulum.yaml"], "sweep key 'controllers': idm need(s) the platoon env, and cell base runs "
                                  "workers.env gymnasium:Pendulum-v1"),
@@ -135,7 +137,24 @@ def test_damaged_policy_files_are_exit_2(trained_run: Path, tmp_path: Path) -> N
     np.savez(buffer, **arrays)
     (tmp_path / "shape.npz").write_bytes(buffer.getvalue())
     line = _one_error_line(run_cli("inspect", str(tmp_path / "shape.npz"), timeout=60))
-    assert "theta must be 4 floats or m × 4 (one column per observation), got shape (5,)" in line
+    assert "theta must be 4 floats or m × 4 (one column per observation), got shape (5,) of float64" in line
+    arrays["theta"] = np.zeros(4, dtype=np.int64)  # the right shape, not floats: the dtype is named, once
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    (tmp_path / "int.npz").write_bytes(buffer.getvalue())
+    line = _one_error_line(run_cli("inspect", str(tmp_path / "int.npz"), timeout=60))
+    assert line.endswith("is damaged: theta must be 4 floats or m × 4 (one column per observation), got shape (4,) "
+                         "of int64") and line.count("is damaged") == 1
+
+
+def test_eval_json_never_overwrites_what_it_reads(trained_run: Path) -> None:
+    before = (trained_run / "policy.npz").read_bytes()
+    for target in (trained_run, trained_run / "policy.npz"):
+        proc = run_cli("eval", str(target), "--json", str(trained_run / "policy.npz"), timeout=60)
+        assert "would overwrite" in _one_error_line(proc) and "this command reads" in proc.stderr
+    proc = run_cli("eval", str(trained_run), "--json", str(trained_run / "config.yaml"), timeout=60)
+    assert "would overwrite config.yaml of the run" in _one_error_line(proc)
+    assert (trained_run / "policy.npz").read_bytes() == before
 
 
 def _reseal(ckpt: Path) -> None:

@@ -59,10 +59,10 @@ def stored_params_problem(theta: np.ndarray, stats_arrays: dict[str, np.ndarray]
             array.shape == (dim,) or (name == "theta" and array.ndim == 2 and array.shape[1] == dim
                                       and array.shape[0] >= 2))
         if not fits:
-            shape = getattr(array, "shape", None)
+            shape, dtype = getattr(array, "shape", None), getattr(array, "dtype", type(array).__name__)
             what = f"{dim} floats or m × {dim} (one column per observation)" if name == "theta" else \
                 f"{dim} floats (one per observation)"
-            return f"{name} must be {what}, got shape {shape}"
+            return f"{name} must be {what}, got shape {shape} of {dtype}"
         if not np.all(np.isfinite(array)):
             return f"{name} holds non-finite values"
     count = stats_arrays.get("obs_count")

@@ -122,6 +122,8 @@ def load_policy(path: Path) -> PolicySnapshot:
         raise RunFileError(f"{path} is not an ars-dist policy file (missing {err})") from None
     except ConfigError as err:
         raise RunFileError(f"policy file {path}: its config is invalid ({err})") from None
+    except RunFileError:
+        raise  # already names the file and the damage
     except (ValueError, TypeError) as err:
         raise RunFileError(f"policy file {path} is damaged: {err}") from None
 
