@@ -332,9 +332,11 @@ def missing_policies(root: Path) -> dict[str, list[str]]:
         for cell in json.loads(results.read_text())["cells"]:
             if "ars" in cell["controllers"] and not (results.parent / "cells" / cell["cell"] / "policy.npz").is_file():
                 missing.setdefault(str(results.parent.relative_to(root)), []).append(cell["cell"])
-    for doc_path in sorted(root.glob("results/**/eval.json")):
+    for doc_path in sorted(root.glob("results/**/*.json")):  # every `ars-dist eval --json` document
         doc = json.loads(doc_path.read_text())
-        command = doc.get("provenance", {}).get("command", [])
+        command = doc.get("provenance", {}).get("command", []) if isinstance(doc, dict) else []
+        if command[:2] != ["ars-dist", "eval"] or "controllers" not in doc:
+            continue
         files = [value.split("=", 1)[1] for flag, value in zip(command, command[1:], strict=False)
                  if flag == "--policy"]
         learned = set(doc["controllers"]) - FIXED_CONTROLLERS

@@ -153,9 +153,9 @@ def test_the_headline_table_over_training_seeds_and_its_fixed_controllers(tmp_pa
     lines = results_tables.headline_table(tmp_path).splitlines()[2:6]
     rows = {tuple(r.split(" | ")[:2]): r.split(" | ") for r in lines}
     learner = rows[("| table2", "ars")]
-    assert learner[2] == "3" and learner[9] == "+9.92 ± 22.05" and learner[11] == "level |"  # as by hand above
+    assert learner[2] == "3" and learner[8] == "+9.92 ± 22.05" and learner[10] == "level |"  # as by hand above
     one = rows[("| quickstart", "ars")]
-    assert one[2] == "1" and one[9] == "+18.75 ± 3.98 ¹" and one[11] == "not established (1 training seed) |"
+    assert one[2] == "1" and one[8] == "+18.75 ± 3.98 ¹" and one[10] == "not established (1 training seed) |"
     assert rows[("| quickstart", "glosa")][2] == "–"
     other = _eval_doc({"ars": cells[1]["controllers"]["ars"]}, [1, 2, 3, 5])
     (tmp_path / "table2-s1.json").write_text(json.dumps(other))

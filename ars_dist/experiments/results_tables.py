@@ -217,9 +217,10 @@ def headline_table(folder: Path) -> str:
         for controller, res in doc["controllers"].items():
             runs.setdefault((group, controller), []).append(res)
     glosa = next((r[0] for (_g, c), r in runs.items() if c == "glosa"), None)
-    lines = ["| policy | controller | training seeds | delay/veh (s) | energy/veh (Wh) | stops/veh | standing/veh (s) "
-             "| return | cut | − GLOSA return | P(> GLOSA) | verdict |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"]
+    standing = any(r.get("stopped_per_vehicle_s") is not None for rs in runs.values() for r in rs)  # newer files
+    lines = ["| policy | controller | training seeds | delay/veh (s) | energy/veh (Wh) | stops/veh "
+             + ("| standing/veh (s) " if standing else "") + "| return | cut | − GLOSA return | P(> GLOSA) | verdict |",
+             "|---|---|---:|---:|---:|---:|" + ("---:|" if standing else "") + "---:|---:|---:|---:|---|"]
     for (group, controller), results in runs.items():
         members = [{"controllers": {controller: r, **({"glosa": glosa} if glosa else {})}} for r in results]
         col = functools.partial(_runs_column, results)
@@ -232,7 +233,8 @@ def headline_table(folder: Path) -> str:
         fixed = controller in seed_stats.FIXED_CONTROLLERS
         lines.append(f"| {group} | {controller} | {'–' if fixed else len(results)} | "
                      f"{col('delay_per_vehicle_s')} | {col('energy_per_vehicle_wh')}{' †' if cut else ''} | "
-                     f"{col('stops_per_vehicle')} | {col('stopped_per_vehicle_s', 1)} | {col('return', 1)} | {cut} | "
+                     f"{col('stops_per_vehicle')} | " + (f"{col('stopped_per_vehicle_s', 1)} | " if standing else "")
+                     + f"{col('return', 1)} | {cut} | "
                      + " | ".join(versus) + " |")
     seeds = first["seeds"]
     lines += ["", f"{len(seeds)} test seeds ({seeds[0]}–{seeds[-1]}), used by no other table. A learner with several "
