@@ -118,10 +118,10 @@ def _positive(value: int | None, name: str) -> None:
 
 
 def _check_env_factory(config: config_mod.Config) -> None:
-    from ars_workers.env_factory import EnvFactoryError, resolve
+    from ars_workers.env_factory import EnvFactoryError, preflight
 
     try:
-        resolve(config.workers.env)
+        preflight(config)
     except EnvFactoryError as err:
         raise BadInput(str(err)) from None
     if config.workers.runs_platoon and config.scenario.vehicles.has_combustion:

@@ -299,6 +299,11 @@ class Scenario(_Section):
         for key in ("green", "yellow"):
             if getattr(self.signal, key) < self.step_length:
                 raise ValueError(f"signal.{key} must be ≥ step_length ({self.step_length} s)")
+        for i, sig in enumerate(self.corridor.signals if self.corridor is not None else []):
+            for key in ("green", "yellow", "cross_green"):  # a phase SUMO would skip within one step
+                value = getattr(sig, key)
+                if value is not None and value < self.step_length:
+                    raise ValueError(f"corridor.signals[{i}].{key} must be ≥ step_length ({self.step_length} s)")
         if self.contexts is not None and self.contexts.active:
             if self.kind != "intersection":
                 raise ValueError("contexts are drawn for the paper's intersection only (not a corridor or network)")

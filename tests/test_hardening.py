@@ -90,6 +90,12 @@ CASES = [
     (["sweep", "sweepname.yaml"], "sweep key 'name': must be a plain name"),
     (["train", QUICKSTART, "--set", "scenario.platoon.pattern=C H H H H H H H H"],
      "scenario.platoon.pattern: must be 2–8 cars"),
+    (["train", QUICKSTART, "--set", "workers.env=gymnasium:CartPole-v1"],
+     "gymnasium:CartPole-v1 has an action space Discrete(2); ARS needs a 1-D Box"),
+    (["train", QUICKSTART, "--set", "workers.env=gymnasium:Pendulum-v1", "--set", "workers.env_kwargs={nosuch: 1}"],
+     "workers.env_kwargs: gymnasium:Pendulum-v1 does not take them"),
+    (["train", QUICKSTART, "--set", "workers.env=gymnasium:NoSuchEnv-v0"], "workers.env: gymnasium:NoSuchEnv-v0"),
+    (["train", "shortphase.yaml"], "corridor.signals[1].yellow must be ≥ step_length (0.1 s)"),
     (["sweep", "dupseed.yaml"], "sweep key 'grid.seed': two values give the same cell folder (seed=0)"),
     (["sweep", "pendulum.yaml"], "sweep key 'controllers': idm need(s) the platoon env, and cell base runs "
                                  "workers.env gymnasium:Pendulum-v1"),
@@ -104,6 +110,9 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path: Path, args: l
     (tmp_path / "deep.yaml").write_text("a: " + "[" * 5000 + "]" * 5000)
     (tmp_path / "big.yaml").write_text(BIG_YAML)
     (tmp_path / "a_file").write_text("")
+    corridor = yaml.safe_load((CONFIGS / "corridor_greenwave.yaml").read_text())
+    corridor["scenario"]["corridor"]["signals"][1]["yellow"] = 0.01  # a phase shorter than one SUMO step
+    (tmp_path / "shortphase.yaml").write_text(yaml.safe_dump(corridor))
     for name, body in {"parallel": "parallel: x", "set": "set: [1, 2]", "controllers": "controllers: [nope]",
                        "sweepname": "name: ../x", "dupseed": "grid: {seed: [0, 0]}",
                        "pendulum": "set: {workers.env: 'gymnasium:Pendulum-v1'}\ncontrollers: [ars, idm]"}.items():

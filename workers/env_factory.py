@@ -77,3 +77,14 @@ def resolve(spec: str) -> EnvFactory:
     if not callable(factory):
         raise EnvFactoryError(f"workers.env: '{spec}' is not a callable in module '{module_name}'")
     return factory
+
+
+def preflight(config: Any) -> None:
+    """What can be checked about `workers.env` in the driver before any worker starts: the factory imports,
+    and a Gymnasium env is built once and closed, so a discrete or image space and an unknown
+    `workers.env_kwargs` key are one EnvFactoryError here, not a worker failing three times."""
+    resolve(config.workers.env)
+    if config.workers.env.startswith(GYMNASIUM_PREFIX):
+        from ars_workers.from_gymnasium import GymnasiumEnv
+
+        GymnasiumEnv(config.workers.env[len(GYMNASIUM_PREFIX):], config).close()
