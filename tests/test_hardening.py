@@ -166,6 +166,24 @@ def test_eval_json_never_overwrites_what_it_reads(trained_run: Path) -> None:
     assert (trained_run / "policy.npz").read_bytes() == before
 
 
+def test_an_address_whose_listener_is_not_ray_fails_in_seconds(tmp_path: Path) -> None:
+    import http.server
+    import threading
+
+    server = http.server.HTTPServer(("127.0.0.1", 0), http.server.SimpleHTTPRequestHandler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        started = time.monotonic()
+        proc = _cli("train", QUICKSTART, "--address", f"127.0.0.1:{server.server_port}", "--dry-run", cwd=tmp_path,
+                    timeout=60)
+        assert "something listens there but it is not a Ray cluster" in _one_error_line(proc)
+        assert time.monotonic() - started < 20 and not list(tmp_path.iterdir())
+    finally:
+        server.shutdown()
+        server.server_close()
+
+
 def _reseal(ckpt: Path) -> None:
     """Rewrite a checkpoint's MANIFEST to match its (edited) files, as a careful forger would."""
     import hashlib

@@ -51,6 +51,24 @@ def _probe(address: str) -> None:
     except (OSError, OverflowError, ValueError) as err:
         reason = getattr(err, "strerror", None) or err
         raise ClusterUnreachable(f"--address {address}: no Ray cluster reachable ({reason})") from None
+    if not _answers_grpc(host or "127.0.0.1", int(port)):
+        raise ClusterUnreachable(f"--address {address}: something listens there but it is not a Ray cluster (no gRPC "
+                                 f"server answered within {PROBE_TIMEOUT_S:g} s; an HTTP or SSH port?)")
+
+
+def _answers_grpc(host: str, port: int) -> bool:
+    """Whether the listener completes a gRPC (HTTP/2) handshake, as Ray's GCS and its client server do: an
+    HTTP/1 web server or an SSH daemon does not, and `ray.init` would otherwise retry it for minutes."""
+    import grpc
+
+    channel = grpc.insecure_channel(f"{host}:{port}")
+    try:
+        grpc.channel_ready_future(channel).result(timeout=PROBE_TIMEOUT_S)
+        return True
+    except grpc.FutureTimeoutError:
+        return False
+    finally:
+        channel.close()
 
 
 def resolve(address: str) -> str:
