@@ -630,12 +630,14 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         code = EXIT_BAD_INPUT
         return code
-    except ray_session.Terminated:
+    except ray_session.Terminated:  # a clean stop: like exit 0, the local session folder goes
         print("terminated (SIGTERM): checkpoints written so far are intact", file=sys.stderr)
-        return EXIT_TERMINATED
+        code = EXIT_TERMINATED
+        return code
     except KeyboardInterrupt:
         print("interrupted: checkpoints written so far are intact", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        code = EXIT_INTERRUPTED
+        return code
     except Exception as err:  # noqa: BLE001 — the CLI turns any failure into one line and exit 1
         from ars_dist.pool.worker_pool import TaskFailed
 
@@ -644,7 +646,7 @@ def main(argv: list[str] | None = None) -> int:
         logging.getLogger(__name__).debug("failure", exc_info=True)
         return EXIT_FAILURE
     finally:
-        ray_session.stop(keep_logs=code not in (EXIT_OK, EXIT_BAD_INPUT))
+        ray_session.stop(keep_logs=code not in (EXIT_OK, EXIT_BAD_INPUT, EXIT_TERMINATED, EXIT_INTERRUPTED))
         _release_locks()
         signal.signal(signal.SIGTERM, previous_sigterm)
 

@@ -9,9 +9,11 @@ from __future__ import annotations
 import io
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
+import tempfile
 import time
 import zipfile
 from pathlib import Path
@@ -249,11 +251,11 @@ def test_a_run_folders_env_is_not_imported_unless_trusted(trained_run: Path, tmp
 
 # --- one writer per folder ------------------------------------------------------------------------------
 
-def _start_long_run(tmp_path: Path, out: str) -> subprocess.Popen:
+def _start_long_run(tmp_path: Path, out: str, **env: str) -> subprocess.Popen:
     config = _toy_config(tmp_path, iterations=100_000)
     proc = subprocess.Popen([sys.executable, "-m", "ars_dist.cli", "train", str(config), "--out", out],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
-                            env={**os.environ, "PYTHONPATH": str(REPO)})
+                            env={**os.environ, "PYTHONPATH": str(REPO), **env})
     for line in proc.stderr:
         if line.startswith("iter 5/"):
             return proc
@@ -287,11 +289,15 @@ def test_a_second_writer_is_refused_naming_the_holder(tmp_path: Path) -> None:
 
 
 def test_sigterm_exits_143_and_the_run_resumes_to_the_same_theta(tmp_path: Path) -> None:
-    proc = _start_long_run(tmp_path, "run")
+    ray_tmp = Path(tempfile.mkdtemp(prefix="r", dir="/tmp"))  # short: Ray's socket paths must fit 107 bytes
+    proc = _start_long_run(tmp_path, "run", RAY_TMPDIR=str(ray_tmp))
+    assert list(ray_tmp.glob("ray/session_2*"))  # the local Ray's session folder, while it runs
     proc.send_signal(signal.SIGTERM)
     rest = proc.stderr.read()
     assert proc.wait(timeout=60) == 143
     assert "terminated (SIGTERM)" in rest and "SIGTERM received" not in rest  # no C++ stack dump
+    assert not list(ray_tmp.glob("ray/session_2*"))  # a clean stop removes it, as exit 0 does
+    shutil.rmtree(ray_tmp, ignore_errors=True)
     assert not list((tmp_path / "run").glob(".*.tmp"))
     done = int(checkpoints.latest(tmp_path / "run").iteration)
     total = done + 3
