@@ -638,6 +638,9 @@ def main(argv: list[str] | None = None) -> int:
         print("interrupted: checkpoints written so far are intact", file=sys.stderr)
         code = EXIT_INTERRUPTED
         return code
+    except ray_session.BusyMachine as err:  # not the user's input: exit 1, and what to do about it
+        print(f"error: {err}", file=sys.stderr)
+        return EXIT_FAILURE
     except Exception as err:  # noqa: BLE001 — the CLI turns any failure into one line and exit 1
         from ars_dist.pool.worker_pool import TaskFailed
 

@@ -23,7 +23,7 @@ from ars_dist.protocol import PairTask
 from ars_dist.store import checkpoints
 from ars_dist.store.run_files import RunDir, theta_sha256
 from tests.fault_envs import fault_dir
-from tests.helpers import CONFIGS, run_cli
+from tests.helpers import CONFIGS, REPO, run_cli
 
 SMALL = {
     "scenario.platoon.hdvs": 1, "ars.directions": 4, "ars.top_directions": 2, "eval.every": 0,
@@ -213,3 +213,34 @@ def test_resume_refuses_a_changed_config_unless_forced(tmp_path: Path) -> None:
     proc = run_cli("train", "--resume", str(empty), timeout=60)
     assert proc.returncode == 2
     assert proc.stderr.strip() == f"error: {empty} has no checkpoints to resume from"
+
+
+BUSY_START = """
+import sys, ray
+from ars_dist.pool import ray_session
+ray_session.STARTUP_RETRY_PAUSE_S = 0.0
+real, calls = ray.init, []
+def init(**kw):  # Ray's own failure on a loaded machine, for the first `fail` starts; then the real start
+    calls.append(kw)
+    if len(calls) <= int(sys.argv[1]):
+        raise Exception("The current node timed out during startup. This could happen because some of the raylet "
+                        "failed to startup or the GCS has become overloaded.")
+    return real(**kw)
+ray.init = init
+try:
+    ray_session.start(None, 1)
+    print("started", len(calls), ray.is_initialized())
+except ray_session.BusyMachine as err:
+    print("busy", len(calls), err)
+finally:
+    ray_session.stop()
+"""
+
+
+@pytest.mark.parametrize(("fail", "expected"), [(1, "started 2 True"), (2, "busy 2 the local Ray did not start")])
+def test_a_local_ray_that_times_out_at_startup_is_retried_once_then_named_busy(fail: int, expected: str) -> None:
+    out = subprocess.run([sys.executable, "-c", BUSY_START, str(fail)], capture_output=True, text=True, timeout=180,
+                         cwd=REPO)
+    assert out.stdout.startswith(expected), out.stderr
+    if fail == 2:
+        assert "the machine is too busy; run fewer jobs at once or pass --workers 1" in out.stdout

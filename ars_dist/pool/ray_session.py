@@ -104,6 +104,40 @@ def check(address: str | None) -> None:
                                  f"{str(err).split(': ', 1)[1]}") from None
 
 
+class BusyMachine(RuntimeError):
+    """The local Ray did not start in time, twice: the machine is too loaded (exit 1, with the remedy)."""
+
+
+STARTUP_TIMEOUT_TEXT = "timed out during startup"  # Ray's own words when its raylet misses its 30 s
+STARTUP_RETRY_PAUSE_S = 10.0
+
+
+def _init_local(num_cpus: int) -> None:
+    """`ray.init` of a private local Ray; on a loaded machine its raylet can miss Ray's fixed 30 s start
+    window, so that one failure is retried once after a pause before it is reported as BusyMachine."""
+    import time
+
+    import ray
+
+    for attempt in (1, 2):
+        try:
+            ray.init(address="local", num_cpus=num_cpus, include_dashboard=False,
+                     object_store_memory=LOCAL_OBJECT_STORE_BYTES, log_to_driver=True)
+            return
+        except Exception as err:  # noqa: BLE001 — Ray raises a bare Exception for this one
+            if STARTUP_TIMEOUT_TEXT not in str(err):
+                raise
+            ray.shutdown()
+            if attempt == 2:
+                load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+                raise BusyMachine(f"the local Ray did not start within its 30 s window twice (load average {load:.1f} "
+                                  f"on {os.cpu_count()} cores): the machine is too busy; run fewer jobs at once or "
+                                  "pass --workers 1") from None
+            log.warning("the local Ray timed out during startup (a loaded machine?); retrying once in %.0f s",
+                        STARTUP_RETRY_PAUSE_S)
+            time.sleep(STARTUP_RETRY_PAUSE_S)
+
+
 def start(address: str | None, num_cpus: int) -> None:
     """`address=None`: a local Ray with `num_cpus` CPUs that ignores RAY_ADDRESS and stale cluster files."""
     import ray
@@ -111,10 +145,7 @@ def start(address: str | None, num_cpus: int) -> None:
     if ray.is_initialized():
         return
     if address is None:
-        ray.init(
-            address="local", num_cpus=num_cpus, include_dashboard=False,
-            object_store_memory=LOCAL_OBJECT_STORE_BYTES, log_to_driver=True,
-        )
+        _init_local(num_cpus)
         handle_sigterm()
         global _local_session_dir
         _local_session_dir = _session_dir()
