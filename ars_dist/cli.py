@@ -137,7 +137,7 @@ def _check_env_factory(config: config_mod.Config) -> None:
         from ars_workers.route.scenario import check
 
         try:
-            check(config.scenario)
+            check(config.scenario, config.mdp.horizon)
         except ScenarioError as err:
             raise BadInput(str(err)) from None
 

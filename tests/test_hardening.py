@@ -127,6 +127,46 @@ def test_bad_input_is_one_line_exit_2_and_writes_nothing(tmp_path: Path, args: l
     assert sorted(p.name for p in tmp_path.iterdir()) == before  # no runs/, no half-written folder
 
 
+NETWORK_PROBES = {  # name: (files to write beside the network, scenario keys, SUMO's or our words)
+    "garbage": ({"garbage.rou.xml": "this is not xml <<<"}, {"route_files": ["garbage.rou.xml"]},
+                "Error: invalid document structure In file"),
+    "unknown": ({"unknown.rou.xml": '<routes><vehicle id="v0" depart="10" route="nosuch"/></routes>'},
+                {"route_files": ["unknown.rou.xml"]}, "Error: The route 'nosuch' for vehicle 'v0' is not known"),
+    "late": ({"late.rou.xml": '<routes><route id="r" edges="left1A1 A1B1"/>'
+                              '<flow id="f" begin="25200" end="28800" vehsPerHour="100" route="r"/></routes>'},
+             {"route_files": ["late.rou.xml"]}, "scenario.route_files: no vehicle or flow departs before 820 s"),
+    "mismatch": ({"mismatch.add.xml": "STATE"}, {"additional_files": ["mismatch.add.xml"]},
+                 "Error: Mismatching phase state length in tlLogic 'B1'"),
+    "zero": ({"zero.add.xml": "ZERO"}, {"additional_files": ["zero.add.xml"]},
+             "Error: Duration of phase 0 for tlLogic 'B1' program 'z' is zero"),
+}
+
+
+@pytest.mark.parametrize("probe", list(NETWORK_PROBES))
+def test_a_bad_network_file_is_found_by_sumo_before_any_worker(tmp_path: Path, probe: str) -> None:
+    import re
+    import shutil
+
+    files, keys, message = NETWORK_PROBES[probe]
+    shutil.copy(CONFIGS / "network_example" / "grid.net.xml", tmp_path / "grid.net.xml")
+    program = re.search(r'<tlLogic id="B1".*?</tlLogic>', (tmp_path / "grid.net.xml").read_text(), re.S).group(0)
+    state = re.search(r'state="([^"]*)"', program).group(1)
+    longer = program.replace(f'state="{state}"', f'state="{state}G"', 1)  # one phase with one link too many
+    zero = re.sub(r'duration="[^"]*"', 'duration="0"', program, count=1)  # a 0 s first phase
+    made = {"STATE": longer.replace('programID="0"', 'programID="x"'),
+            "ZERO": zero.replace('programID="0"', 'programID="z"')}
+    for name, body in files.items():
+        (tmp_path / name).write_text(f"<additional>{made[body]}</additional>" if body in made else body)
+    config = yaml.safe_load((CONFIGS / "network_example" / "grid.yaml").read_text())
+    config["scenario"].update(keys)
+    (tmp_path / "probe.yaml").write_text(yaml.safe_dump(config))
+    before = sorted(p.name for p in tmp_path.iterdir())
+    for command in (["train", "probe.yaml"], ["train", "probe.yaml", "--dry-run"]):
+        line = _one_error_line(_cli(*command, cwd=tmp_path, timeout=120))
+        assert message in line, line
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
 def test_an_unwritable_out_is_refused_before_ray_starts(tmp_path: Path) -> None:
     proc = _cli("train", QUICKSTART, "--out", "/proc/ars-dist-test/run", cwd=tmp_path, timeout=60)
     assert "--out /proc/ars-dist-test/run" in _one_error_line(proc) and "Started a local Ray" not in proc.stderr

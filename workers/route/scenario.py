@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -76,13 +77,66 @@ def plan(scenario: Scenario, work: Path | None = None) -> tuple[Path, tuple[Path
     return net, additional, route_plan, background
 
 
-def check(scenario: Scenario) -> None:
+def check(scenario: Scenario, horizon_s: float | None = None) -> None:
     """The user network's checks, for the driver before anything starts (a corridor is generated, so
-    its checks run in the worker)."""
-    if scenario.network is not None:
-        plan(scenario)
+    its checks run in the worker): the route and programs (pure XML), then SUMO itself loading the
+    network, the additional and the route files, and a route file whose vehicles all depart after the
+    longest episode (pre-load + `horizon_s`)."""
     for path in scenario.route_files:
         _file_digest(path)
+    if scenario.network is None:
+        return
+    plan(scenario)
+    sumo_loads(scenario)
+    if horizon_s is not None:
+        _departs_within(scenario, scenario.preload[1] + horizon_s)
+
+
+def sumo_loads(scenario: Scenario) -> None:
+    """SUMO's binary loads the user's files as a worker would (every route read at once, 1 s simulated):
+    SUMO's own first error, naming the file, as one ScenarioError."""
+    import subprocess
+    import tempfile
+
+    from ars_workers.platoon.sumo_home import binary
+
+    with tempfile.TemporaryDirectory(prefix="ars-preflight-") as tmp:
+        _generate(scenario, Path(tmp))
+        routes = ",".join([str(Path(tmp) / "routes.rou.xml"), *scenario.route_files])
+        cmd = [str(binary("sumo")), "-n", str(scenario.network), "-r", routes, "--begin", "0", "--end", "1",
+               "--route-steps", "0", "--no-step-log", "true", "--no-warnings", "true"]
+        if scenario.additional_files:
+            cmd += ["-a", ",".join(scenario.additional_files)]
+        env = dict(os.environ, SUMO_HOME=str(binary("sumo").parents[1]))
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, timeout=300)
+    if proc.returncode != 0:
+        said = paper.first_error(proc.stderr + proc.stdout) or f"exit code {proc.returncode}"
+        names = [Path(p).name for p in (scenario.network, *scenario.additional_files, *scenario.route_files) if p]
+        raise paper.ScenarioError(f"SUMO {paper.SUMO_VERSION} cannot load the scenario's files ({', '.join(names)}): "
+                                  f"{said}")
+
+
+def _departs_within(scenario: Scenario, until_s: float) -> None:
+    """Refuses route files with vehicles or flows none of which departs before `until_s` (a study's file
+    at its own clock, e.g. from 25 200 s): every episode would end with no background at all."""
+    first: float | None = None
+    found = False
+    for path in scenario.route_files:
+        for _event, element in ET.iterparse(path):
+            if element.tag in ("vehicle", "trip", "flow", "person"):
+                found = True
+                text = element.get("depart" if element.tag != "flow" else "begin", "0")
+                try:
+                    depart = float(text)
+                except ValueError:  # "triggered", "containerTriggered", "now": not a clock time
+                    continue
+                first = depart if first is None else min(first, depart)
+            element.clear()
+    if found and (first is None or first >= until_s):
+        raise paper.ScenarioError(
+            f"scenario.route_files: no vehicle or flow departs before {until_s:g} s, the end of the longest "
+            f"episode (pre-load + mdp.horizon; the first departs at {first if first is not None else 'no time'} s); "
+            "shift the file's clock to start near 0")
 
 
 def build(scenario: Scenario, cache_dir: Path | None = None) -> RouteFiles:
