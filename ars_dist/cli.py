@@ -72,6 +72,8 @@ def _parser() -> argparse.ArgumentParser:
     e.add_argument("--address")
     e.add_argument("--json", type=Path, dest="json_out", metavar="FILE")
     e.add_argument("--trust", action="store_true", help=TRUST_HELP)
+    e.add_argument("--force", action="store_true",
+                   help="evaluate even though a network, additional or route file changed since the run was trained")
     e.add_argument("--dry-run", action="store_true", help=DRY_RUN_HELP)
 
     i = sub.add_parser("inspect", help="summary of a run or policy file")
@@ -259,7 +261,18 @@ def _resume_target(args: argparse.Namespace):
         name = ckpt.path.name if ckpt.path is not None else "?"
         raise BadInput(f"{source} differs from checkpoint {name} at {key} ({old!r} → {new!r}){more}; "
                        "pass --force to resume with it (the change is recorded in metrics.jsonl)")
+    _check_inputs_unchanged(args.resume, config, args.force, "resume")
     return config, ckpt, changes
+
+
+def _check_inputs_unchanged(run_dir: Path, config: config_mod.Config, force: bool, what: str) -> None:
+    """A run pins the contents of the files its config names (inputs.json): a network, additional or route
+    file edited since is refused naming it, unless --force."""
+    changed = run_files.changed_inputs(run_dir, config)
+    if changed and not force:
+        name, old, new = changed[0]
+        now = "is gone" if new is None else f"changed (sha256 {str(old)[:12]}… → {new[:12]}…)"
+        raise BadInput(f"{name} {now} since {run_dir} was trained; pass --force to {what} with it as it is now")
 
 
 def cmd_train(args: argparse.Namespace) -> int:
@@ -401,6 +414,10 @@ def cmd_eval(args: argparse.Namespace) -> int:
         if args.overrides:
             config = config.replace(**config_mod.parse_overrides(args.overrides))
         _check_trusted(config, target, args)
+        run_dir = next((p for p in (target, target.parent, target.parent.parent)
+                        if (p / run_files.INPUTS_FILE).is_file()), None)  # a run, its policy or a checkpoint
+        if run_dir is not None:
+            _check_inputs_unchanged(run_dir, config, args.force, "evaluate")
         default_controllers = "ars,idm"
     platoon = config.workers.runs_platoon
     if not platoon:  # IDM and GLOSA drive the platoon env's ego; elsewhere only policies run

@@ -167,6 +167,27 @@ def test_a_bad_network_file_is_found_by_sumo_before_any_worker(tmp_path: Path, p
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 
 
+def test_a_run_pins_its_network_files_contents_and_refuses_an_edited_one(tmp_path: Path) -> None:
+    shutil.copy(CONFIGS / "network_example" / "grid.net.xml", tmp_path / "grid.net.xml")
+    config = yaml.safe_load((CONFIGS / "network_example" / "grid.yaml").read_text())
+    config.update(ars={"iterations": 1, "directions": 1, "top_directions": 1, "step_size": 0.05, "noise": 0.2},
+                  eval={"every": 0, "episodes": 1, "seeds_from": 100000}, logging={"mcap": "none"},
+                  checkpoint={"every": 1, "keep": 1})
+    config["scenario"].update(preload=[10, 10])
+    config["mdp"]["horizon"] = 60
+    (tmp_path / "tiny.yaml").write_text(yaml.safe_dump(config))
+    proc = _cli("train", "tiny.yaml", "--out", "run", "--workers", "1", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    pinned = json.loads((tmp_path / "run" / "inputs.json").read_text())
+    assert list(pinned) == [str(tmp_path / "grid.net.xml")]
+    net = (tmp_path / "grid.net.xml").read_text()
+    (tmp_path / "grid.net.xml").write_text(net.replace('duration="42"', 'duration="41"', 1))  # one phase, 1 s
+    for command in (["eval", "run", "--dry-run"], ["train", "--resume", "run", "--dry-run"]):
+        line = _one_error_line(_cli(*command, cwd=tmp_path, timeout=120))
+        assert f"{tmp_path / 'grid.net.xml'} changed (sha256 " in line and "pass --force" in line, line
+        assert _cli(*command, "--force", cwd=tmp_path, timeout=120).returncode == 0
+
+
 def test_an_unwritable_out_is_refused_before_ray_starts(tmp_path: Path) -> None:
     proc = _cli("train", QUICKSTART, "--out", "/proc/ars-dist-test/run", cwd=tmp_path, timeout=60)
     assert "--out /proc/ars-dist-test/run" in _one_error_line(proc) and "Started a local Ray" not in proc.stderr

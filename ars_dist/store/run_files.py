@@ -21,6 +21,7 @@ from ars_dist.store.run_lock import is_only_lock
 CONFIG_FILE = "config.yaml"
 METRICS_FILE = "metrics.jsonl"
 POLICY_FILE = "policy.npz"
+INPUTS_FILE = "inputs.json"  # sha256 of every file the config names (network, additional, route files)
 
 
 class RunFileError(ValueError):
@@ -158,6 +159,36 @@ def inspect(target: Path) -> dict[str, Any]:
     }
 
 
+def input_files(config: Config) -> list[str]:
+    """The files a config names, whose contents a run depends on (its sha256 covers only their paths)."""
+    sc = config.scenario
+    return [p for p in (sc.network, *sc.additional_files, *sc.route_files) if p]
+
+
+def input_digests(config: Config) -> dict[str, str | None]:
+    """sha256 of each file the config names (None for one that cannot be read)."""
+    out: dict[str, str | None] = {}
+    for name in input_files(config):
+        try:
+            out[name] = hashlib.sha256(Path(name).read_bytes()).hexdigest()
+        except OSError:
+            out[name] = None
+    return out
+
+
+def changed_inputs(run_dir: Path, config: Config) -> list[tuple[str, str | None, str | None]]:
+    """(file, sha256 recorded by the run, sha256 now) for each file the run pinned whose contents differ now."""
+    path = run_dir / INPUTS_FILE
+    if not path.is_file():
+        return []
+    try:
+        pinned = json.loads(path.read_text())
+    except (OSError, ValueError):
+        raise RunFileError(f"{path} is damaged (not JSON)") from None
+    now = input_digests(config)
+    return [(name, old, now.get(name)) for name, old in pinned.items() if now.get(name) != old]
+
+
 class RunDir:
     def __init__(self, path: Path):
         self.path = path
@@ -169,6 +200,9 @@ class RunDir:
         path.mkdir(parents=True, exist_ok=True)
         run = cls(path)
         atomic_write_bytes(path / CONFIG_FILE, dump_yaml(config).encode())
+        digests = input_digests(config)
+        if digests:  # a config that names no file keeps the run folder as it was
+            atomic_write_bytes(path / INPUTS_FILE, json_text(digests, indent=1).encode())
         return run
 
     @classmethod
