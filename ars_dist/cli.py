@@ -139,7 +139,7 @@ def _check_env_factory(config: config_mod.Config) -> None:
         from ars_workers.route.scenario import check
 
         try:
-            check(config.scenario, config.mdp.horizon)
+            check(config.scenario, config.mdp)
         except ScenarioError as err:
             raise BadInput(str(err)) from None
 

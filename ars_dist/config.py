@@ -272,6 +272,15 @@ class Scenario(_Section):
     background: list[Flow] = Field(default_factory=list)
     contexts: Contexts | None = None
 
+    def free_flow_bound_s(self) -> float | None:
+        """The platoon's free-flow time to its last stop line where the config alone tells it (the paper's
+        approach, a corridor), None for a user network (known once the route is planned)."""
+        if self.corridor is not None:
+            return sum(sig.spacing for sig in self.corridor.signals) / self.speed_limit
+        if self.network is None:
+            return self.lane_length / self.speed_limit
+        return None
+
     @property
     def kind(self) -> str:
         """intersection (the paper's), corridor or network."""
@@ -349,6 +358,12 @@ class Mdp(_Section):
     # Extra delay (s) charged to each platoon vehicle that has not crossed when the episode is cut
     # (horizon cap, collision, teleport).
     incomplete_delay_penalty: float = Field(300.0, ge=0, le=1e5)
+    # The delay of a car cut short of the line. paper: eq. 15 at the cut, its time since t_0 less the
+    # whole route's free-flow time (what every published result used; on a route longer than the horizon
+    # covers it would pay a car for not crossing, so such configs are refused). remaining: as if it drove
+    # the rest at free flow from the cut on — its time less the free-flow time of the distance it covered,
+    # never negative.
+    cut_delay: Literal["paper", "remaining"] = "paper"
     # Energy window (the paper counts e_i "when vehicle i enters the intersection"): energy is
     # integrated from the scheduled departure until the car is this far past the stop line (m).
     # 0 = at the stop line. With > 0 the episode also waits for every car to leave its window.
@@ -469,6 +484,23 @@ class Checkpoint(_Section):
     keep: int = Field(3, ge=1, le=1000)
 
 
+# Keys added after results were published, at the default that reproduces them: left out of sha256().
+HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper"}
+
+
+def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:
+    """`mdp.cut_delay: paper` subtracts the route's whole free-flow time from a cut car's time: refused where
+    the last platoon car could then come out with a negative delay — paid for not crossing."""
+    if mdp.cut_delay != "paper":
+        return
+    last_start = scenario.platoon.hdvs * scenario.platoon.headway  # the last car's t_0 after the lead's
+    if mdp.horizon - last_start + mdp.incomplete_delay_penalty < free_flow_s:
+        raise ValueError(f"mdp.cut_delay: paper would pay a car cut short of the line: mdp.horizon {mdp.horizon:g} s "
+                         f"− its t_0 {last_start:g} s + mdp.incomplete_delay_penalty "
+                         f"{mdp.incomplete_delay_penalty:g} s is less than the route's free-flow time "
+                         f"{free_flow_s:.1f} s; use mdp.cut_delay: remaining")
+
+
 class Config(_Section):
     name: str = "run"
     seed: int = Field(0, ge=0, lt=2**32)
@@ -497,6 +529,9 @@ class Config(_Section):
             raise ValueError(f"mdp.decision_interval must be ≥ scenario.step_length ({self.scenario.step_length} s)")
         if self.baselines.glosa_min_speed > self.scenario.speed_limit:
             raise ValueError("baselines.glosa_min_speed must be ≤ scenario.speed_limit")
+        free_flow = self.scenario.free_flow_bound_s()
+        if free_flow is not None:
+            check_cut_delay(self.mdp, self.scenario, free_flow)
         lo, hi = self.seeds.validation
         first, last = self.eval.seeds_from, self.eval.seeds_from + self.eval.episodes - 1
         if not (lo <= first and last <= hi):
@@ -505,10 +540,21 @@ class Config(_Section):
         return self
 
     def to_dict(self) -> dict[str, Any]:
-        return self.model_dump(mode="json")
+        """The resolved config as plain data (what config.yaml and every result file store). A key added to
+        the schema later is left out while it holds the default that reproduces earlier results
+        (HASH_NEUTRAL_DEFAULTS): published configs, pinned hashes and finished sweep cells stay as they were."""
+        data = self.model_dump(mode="json")
+        for dotted, default in HASH_NEUTRAL_DEFAULTS.items():
+            section, key = dotted.rsplit(".", 1)
+            parent = data
+            for part in section.split("."):
+                parent = parent[part]
+            if parent.get(key) == default:
+                del parent[key]
+        return data
 
     def sha256(self) -> str:
-        """Hash of the canonical JSON of the resolved config."""
+        """Hash of the canonical JSON of the resolved config (to_dict)."""
         return hashlib.sha256(canonical_json(self.to_dict()).encode()).hexdigest()
 
     def replace(self, **dotted: Any) -> Config:

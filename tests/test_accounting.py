@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ars_dist.algo.policy import LinearPolicy
-from ars_dist.config import Config
+from ars_dist.config import Config, ConfigError
 from ars_workers.platoon import demand
 from ars_workers.platoon.env import PlatoonEnv
 from ars_workers.rollouts import run_rollout
@@ -209,3 +209,46 @@ def test_a_stop_is_counted_once_and_the_time_standing_step_by_step() -> None:
         veh.count_stop(speed, 0.1)
     assert veh.stops == 1  # the creep below MOVING_SPEED does not make the second standstill a new stop
     assert veh.stopped_s == pytest.approx(0.6)  # 6 steps below STOP_SPEED: 2 at insertion, 3 at the red, 1 after
+
+
+def _cut_delays_by_hand(info: dict, covered: dict[str, float], end: float) -> dict[str, float]:
+    return {v["id"]: max(0.0, end - v["scheduled_depart_s"] - covered[v["id"]]) for v in info["vehicles"]}
+
+
+@pytest.mark.parametrize("reward", ["episodic", "distributed"])
+def test_a_cut_episode_never_pays_a_car_for_not_crossing(make_env, reward: str) -> None:
+    # the paper's intersection with a 20 s horizon and no penalty: every car is cut short of the line
+    short = {"mdp.horizon": 20, "mdp.incomplete_delay_penalty": 0, "mdp.reward": reward}
+    with pytest.raises(ConfigError, match="cut_delay: paper would pay a car cut short of the line: mdp.horizon 20 s"):
+        Config().replace(**short)  # the paper's eq. 15 at the cut: −19 s per car here, so refused
+    env = make_env(**short, **{"mdp.cut_delay": "remaining"})
+    total, info = _episode(env, 200_003)
+    assert info["ended_by"] == "horizon" and not any(v["crossed"] for v in info["vehicles"])
+    ep = env._current()
+    covered = {v.vid: v.last_pos / env.vmax for v in ep.vehicles}  # free-flow time of the distance driven
+    by_hand = _cut_delays_by_hand(info, covered, env._sim.simulation.getTime())
+    for v in info["vehicles"]:
+        # its time so far less the free-flow time of only what it covered: ≥ 0 (it was −19 s per car when the
+        # whole approach's 36 s free-flow time was subtracted from 20 s of driving)
+        assert v["delay_s"] == pytest.approx(by_hand[v["id"]], abs=1e-9) and v["delay_s"] >= 0.0
+    energy = sum(v["energy_wh"] for v in info["vehicles"])
+    assert total == pytest.approx(-6.0 * energy - 1.0 * sum(v["delay_s"] for v in info["vehicles"]), rel=1e-9)
+    assert total <= -6.0 * energy  # never above crossing at free flow (delay 0) on the same energy
+
+
+def test_a_long_corridor_cut_at_the_horizon_charges_delay_for_every_controller(tmp_path) -> None:
+    from ars_workers.route.env import RouteEnv
+
+    far = {"scenario.corridor": {"signals": [{"spacing": 10000, "offset": 0}, {"spacing": 10000, "offset": 0}]},
+           "mdp.horizon": 300}
+    with pytest.raises(ConfigError, match="free-flow time 1440.9 s; use mdp.cut_delay: remaining"):
+        Config().replace(**far)  # the whole route's free-flow time would pay every car for not crossing
+    env = RouteEnv(Config().replace(**far, **{"mdp.cut_delay": "remaining"}), cache_dir=tmp_path)
+    try:
+        for mode in ("idm", "glosa"):
+            total, info = _episode(env, 200_001, mode=mode)
+            assert info["ended_by"] == "horizon"
+            assert min(v["delay_s"] for v in info["vehicles"]) >= 300.0  # the 300 s penalty and a delay ≥ 0
+            assert info["delay_per_vehicle_s"] > 0 and total < 0  # was −842.96 s and a return of +1434
+    finally:
+        env.close()

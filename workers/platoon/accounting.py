@@ -122,9 +122,10 @@ def final_reward(mdp: Mdp, vehicles: Sequence[VehicleLedger], paid: float, episo
     w = mdp.weights
     uncrossed = [v for v in vehicles if v.cross is None]
     paid -= w.delay * mdp.incomplete_delay_penalty * len(uncrossed)
-    if mdp.reward == "distributed":
+    if mdp.reward == "distributed" and mdp.cut_delay == "paper":
         # eq. 15 at a cut subtracts the whole free-flow time L/V_max from the time spent; the steps
-        # credited only the distance covered, so the rest is credited here
+        # credited only the distance covered, so the rest is credited here (`remaining`: the steps'
+        # charge — time less the free-flow time of the distance covered — is already the delay)
         paid += w.delay * sum(lane_length - v.last_pos for v in uncrossed) / vmax
     return paid
 
@@ -138,8 +139,15 @@ def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_l
     for veh in vehicles:
         crossed = veh.cross is not None
         cross = veh.cross if veh.cross is not None else end
-        # eq. 15 from the scheduled departure: a car that waits to be inserted is delayed by that wait
-        delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
+        if crossed or mdp.cut_delay == "paper":
+            # eq. 15 from the scheduled departure (a car that waits to be inserted is delayed by that wait); at a
+            # cut with `paper`, the time so far less the whole route's free-flow time (config-checked not to pay)
+            delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
+        else:
+            # `remaining`: as if it drove the rest at free flow from the cut on, so it is charged its time so far
+            # less the free-flow time of only the distance it covered (`last_pos`, free-flow metres) — never
+            # negative, never a pay for not crossing
+            delay = max(0.0, end - veh.scheduled_depart - veh.last_pos / vmax) + mdp.incomplete_delay_penalty
         reward += -mdp.weights.energy * veh.energy_term(mdp.energy_unit) - mdp.weights.delay * delay
         rows.append({
             "id": veh.vid, "energy_wh": veh.energy_wh, "delay_s": delay, "depart_s": veh.depart,

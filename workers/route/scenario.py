@@ -11,7 +11,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from ars_dist.config import Scenario, canonical_json
+from ars_dist.config import Mdp, Scenario, canonical_json, check_cut_delay
 from ars_workers.platoon import scenario as paper
 from ars_workers.route import corridor
 from ars_workers.route.network import RoutePlan, plan_route, read_network, route_edges, shortest_route
@@ -77,19 +77,23 @@ def plan(scenario: Scenario, work: Path | None = None) -> tuple[Path, tuple[Path
     return net, additional, route_plan, background
 
 
-def check(scenario: Scenario, horizon_s: float | None = None) -> None:
+def check(scenario: Scenario, mdp: Mdp | None = None) -> None:
     """The user network's checks, for the driver before anything starts (a corridor is generated, so
     its checks run in the worker): the route and programs (pure XML), then SUMO itself loading the
-    network, the additional and the route files, and a route file whose vehicles all depart after the
-    longest episode (pre-load + `horizon_s`)."""
+    network, the additional and the route files; with the MDP, a route file whose vehicles all depart
+    after the longest episode (pre-load + horizon) and a cut accounting that would pay on this route."""
     for path in scenario.route_files:
         _file_digest(path)
     if scenario.network is None:
         return
-    plan(scenario)
+    _net, _additional, route_plan, _background = plan(scenario)
     sumo_loads(scenario)
-    if horizon_s is not None:
-        _departs_within(scenario, scenario.preload[1] + horizon_s)
+    if mdp is not None:
+        _departs_within(scenario, scenario.preload[1] + mdp.horizon)
+        try:
+            check_cut_delay(mdp, scenario, route_plan.free_flow_time(route_plan.length, scenario.speed_limit))
+        except ValueError as err:
+            raise paper.ScenarioError(str(err)) from None
 
 
 def sumo_loads(scenario: Scenario) -> None:
