@@ -2,7 +2,7 @@
 # validation seeds by configs/sweeps/ablation.yaml), evaluated on 25 TEST seeds.
 name: table3_residual
 base: ../quickstart.yaml
-set: {eval.episodes: 25, eval.every: 50, logging.mcap: none, mdp.base_controller: glosa}
+set: {eval.episodes: 25, eval.every: 50, logging.mcap: none, mdp.base_controller: glosa, ars.step_size: 0.05}
 grid:
   mdp.weights:
     - {energy: 1.0, delay: 1.0}
