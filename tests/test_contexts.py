@@ -155,5 +155,6 @@ def test_one_policy_is_evaluated_in_each_context_on_the_test_seeds(ray_local, tm
     # the one policy's loss against the per-context one: paired by test seed (one training seed here: 2 pairs)
     gaps = [a["return"] - b["return"] for a, b in zip(ours["episodes"], short["episodes"], strict=True)]
     spread = evaluation.spread(gaps)
-    assert table[2].split(" | ")[7] == evaluation.signed(spread["mean"], spread["ci95"], 1)
+    assert table[2].split(" | ")[7] == evaluation.signed(spread["mean"], spread["ci95"], 1) + " ¹"
+    assert table[2].split(" | ")[10] == "not established (1 training seed)"  # no claim from one training seed
     assert table[3].startswith("| long |") and table[4].startswith("| drawn (each test seed its own context) |")

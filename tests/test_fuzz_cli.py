@@ -108,3 +108,68 @@ def test_a_nul_character_in_a_path_is_a_one_line_error() -> None:
     ):
         code, err, left = _run(argv)
         assert (code, err.strip(), left) == (2, said, []), argv
+
+
+# --- the user's files (issue 37): random route, additional and sweep files through the same pre-flight -----
+GRID = CONFIGS / "network_example" / "grid.yaml"
+EDGES = st.sampled_from(["left1A1", "A1B1", "B1C1", "C1D1", "nosuch", "", "A1B1 B1C1", "B1C1 A1B1"])
+TIMES = st.sampled_from(["0", "10", "-5", "25200", "nan", "inf", "x", "1e308", "triggered", ""])
+ROUTE_ELEMENT = st.one_of(
+    st.builds(lambda e: f'<route id="r" edges="{e}"/>', EDGES),
+    st.builds(lambda t, r: f'<vehicle id="v{t}" depart="{t}" route="{r}"/>', TIMES, st.sampled_from(["r", "x"])),
+    st.builds(lambda t, e: f'<flow id="f{t}" begin="{t}" end="3600" vehsPerHour="100" from="{e}" to="C1D1"/>',
+              TIMES, EDGES),
+    st.builds(lambda e: f'<trip id="t" depart="5" from="{e}" to="D1E1"/>', EDGES),
+    st.sampled_from(["<vType id='x' accel='-1'/>", "<garbage>", "&amp;", "<vehicle/>"]),
+)
+ROUTE_FILE = st.one_of(st.lists(ROUTE_ELEMENT, max_size=4).map(lambda els: f"<routes>{''.join(els)}</routes>"),
+                       st.text(max_size=40))
+PHASE = st.builds(lambda d, s: f'<phase duration="{d}" state="{s}"/>',
+                  st.sampled_from(["42", "0", "-3", "0.01", "x", "3"]),
+                  st.sampled_from(["GGgrrrGGgrrr", "rrrGGgrrrGGg", "yyyrrryyyrrr", "GG", "GGgrrrGGgrrrG", "Q" * 12]))
+ADDITIONAL_FILE = st.one_of(
+    st.lists(PHASE, min_size=1, max_size=4).map(
+        lambda ps: f'<additional><tlLogic id="B1" type="static" programID="f" offset="0">{"".join(ps)}'
+                   "</tlLogic></additional>"),
+    st.text(max_size=40))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(routes=ROUTE_FILE, additional=ADDITIONAL_FILE, which=st.sampled_from(["routes", "additional", "both"]))
+def test_any_route_or_additional_file_is_exit_0_or_2(routes: str, additional: str, which: str) -> None:
+    import yaml
+
+    with tempfile.TemporaryDirectory() as files:
+        folder = Path(files)
+        (folder / "grid.net.xml").write_bytes((GRID.parent / "grid.net.xml").read_bytes())
+        (folder / "fuzz.rou.xml").write_text(routes)
+        (folder / "fuzz.add.xml").write_text(additional)
+        config = yaml.safe_load(GRID.read_text())
+        config["scenario"]["network"] = str(folder / "grid.net.xml")
+        if which in ("routes", "both"):
+            config["scenario"]["route_files"] = [str(folder / "fuzz.rou.xml")]
+        if which in ("additional", "both"):
+            config["scenario"]["additional_files"] = [str(folder / "fuzz.add.xml")]
+        (folder / "fuzz.yaml").write_text(yaml.safe_dump(config))
+        _check(["train", str(folder / "fuzz.yaml"), "--dry-run", "--out", "out"])
+
+
+GRID_AXES = st.dictionaries(
+    st.sampled_from(["seed", "ars.step_size", "x.step_size", "mdp.weights", "nosuch.key", "scenario.platoon.hdvs",
+                     "workers.env"]),
+    st.lists(st.sampled_from([0, 1, 0.05, "0", {"energy": 1.0, "delay": 6.0}, "gymnasium:Pendulum-v1", None, []]),
+             max_size=3), max_size=3)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(grid=GRID_AXES, controllers=st.lists(st.sampled_from(["ars", "idm", "glosa", "nope"]), max_size=3),
+       parallel=st.sampled_from([1, 2, 0, "x"]))
+def test_any_sweep_file_is_exit_0_or_2_before_its_first_cell(grid: dict, controllers: list, parallel) -> None:
+    import yaml
+
+    with tempfile.TemporaryDirectory() as files:
+        sweep = Path(files) / "fuzz.yaml"
+        body = {"base": QUICKSTART, "grid": grid, "parallel": parallel, **({"controllers": controllers}
+                                                                         if controllers else {})}
+        sweep.write_text(yaml.safe_dump(body))
+        _check(["sweep", str(sweep), "--dry-run", "--out", "out"])

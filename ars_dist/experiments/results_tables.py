@@ -547,8 +547,10 @@ def contexts_table(folder: Path) -> str:
         own = dict(theirs)  # the same training seed in both sweeps, evaluated on the same test seeds
         pairs = [{"controllers": {"one": c["ars"], "own": own[seed]["ars"]}} for seed, c in mine if seed in own]
         diff = seed_stats.paired_over_seeds(pairs, "one", "own") if pairs else {}
-        cells += [evaluation.signed(diff.get(f"one_minus_own_{k}"), diff.get(f"one_minus_own_{k}_ci95"), d)
-                  for k, d in (("return", 1), ("energy_wh", 2), ("delay_s", 2))]
+        one = diff.get("one_minus_own_seeds") == 1  # one training seed: its test seeds' CI, marked ¹
+        cells += [evaluation.signed(diff.get(f"one_minus_own_{k}"),
+                                    diff.get(f"one_minus_own_{k}_ci95" + ("_one_policy" if one else "")), d)
+                  + (" ¹" if one else "") for k, d in (("return", 1), ("energy_wh", 2), ("delay_s", 2))]
         cells.append(seed_stats.verdict(diff.get("one_minus_own_return"), diff.get("one_minus_own_return_ci95"),
                                         diff.get("one_minus_own_seeds", 0), "one policy", "per-context")
                      if pairs else "–")
@@ -575,7 +577,8 @@ def contexts_table(folder: Path) -> str:
     lines += ["", "ARS: mean ± 95 % CI over the training seeds (each the mean of its test episodes); "
               "one − per-context: per training seed the mean paired difference over the test seeds (the same "
               "seed's two policies), then mean ± 95 % t CI over the training seeds (a positive return, negative "
-              "energy or delay favour the one policy); verdict: who is ahead beyond that CI, else level; IDM, "
+              "energy or delay favour the one policy; ¹ one training seed: the CI over its test seeds, of one "
+              "fixed pair of policies); verdict: who is ahead beyond that CI, else level; IDM, "
               "GLOSA: mean ± 95 % CI over the test episodes; cut: test episodes (summed over the training seeds) "
               "that did not end with the platoon across, marked † on the energy, which is over the others only.",
               f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
