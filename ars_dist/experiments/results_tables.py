@@ -12,6 +12,7 @@ import functools
 import json
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
@@ -448,8 +449,8 @@ def _drl_weights_row(name: str, label: str, runs: list[tuple[dict[str, Any], flo
         paired = f" {evaluation.signed(diff['mean'], diff['ci95'])} | {share} | {word} |"
     cut = sum(r.get("cut_episodes", 0) for r in results)
     walls = [w for _res, w in runs if w is not None]
-    stops = [r.get("stops_per_vehicle") for r in results]
-    mean_stops = None if None in stops else float(np.mean(stops))
+    stops = [float(r["stops_per_vehicle"]) for r in results if r.get("stops_per_vehicle") is not None]
+    mean_stops = float(np.mean(stops)) if stops and len(stops) == len(results) else None
     ret = evaluation.spread([r["return"] for r in results])
     ret_text = _pm(ret, 1) if len(results) > 1 else f"{ret['mean']:.1f}"
     wall = _num(sum(walls), 0) if len(walls) == len(runs) else "–"
@@ -649,7 +650,7 @@ def paper_table(path: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS = {"paper": paper_table, "pooling": pooling_table, "headline": headline_table,
+KINDS: dict[str, Callable[..., str]] = {"paper": paper_table, "pooling": pooling_table, "headline": headline_table,
          "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
