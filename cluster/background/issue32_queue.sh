@@ -20,7 +20,15 @@ step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
   echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
   nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
   echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
-sweep() { local name=$1; shift; step "sweep-$name" ars-dist sweep "configs/sweeps/$name.yaml" --out "$runs/$name" "$@"; }
+prefill() {  # the cells published in results/NAME (with their policy) count as finished in $runs/NAME
+  local name=$1; [ -d "results/$name/cells" ] || return 0
+  for cell in results/"$name"/cells/*/; do
+    local dst="$runs/$name/cells/$(basename "$cell")"
+    [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
+    mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
+  done; }
+sweep() { local name=$1; shift; prefill "$name"
+  step "sweep-$name" ars-dist sweep "configs/sweeps/$name.yaml" --out "$runs/$name" "$@"; }
 drl() {  # algo energy delay seed: train at that ω and training seed, then evaluate on the 25 test seeds
   local algo=$1 e=$2 d=$3 s=$4; local name=$algo-w${e%.0}-${d%.0}-s$s; local out=$runs/table3_drl/$name
   local extra="--net-arch 64,64"; [ "$algo" = ppo ] && extra="--gae-lambda 1.0"
@@ -39,7 +47,7 @@ lane_b() {
   for s in 1 2; do drl ddpg 1.0 6.0 $s; drl ddpg 1.0 1.0 $s; drl ddpg 6.0 1.0 $s; done; }
 
 sweep alpha_residual
-sweep seeds5_linear    # seeds 0–2 are table3's cells: copy them into $runs/seeds5_linear/cells/ first
+sweep seeds5_linear    # published: its cells are read back (its seeds 0–2 were table3's cells)
 sweep seeds5_residual  # its α: configs/sweeps/seeds5_residual.yaml (chosen from alpha_residual)
 lane_b & lane_b_pid=$!
 mkdir -p "$runs/headline"
