@@ -10,7 +10,7 @@ import numpy as np
 
 from ars_dist.algo.mlp_policy import MLPSpec
 from ars_dist.config import Config
-from ars_dist.experiments.seed_stats import crossed, t95
+from ars_dist.experiments.seed_stats import crossed, mean_ci
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.protocol import VEHICLE_KEYS, EpisodeTask
 
@@ -62,13 +62,8 @@ def _mean(values: list[float | None]) -> float | None:
 
 def spread(values: Sequence[float | None]) -> dict[str, float | None]:
     """Mean, sample std and the half-width of the 95 % confidence interval of the mean (Student t)."""
-    x = np.array([v for v in values if v is not None], dtype=np.float64)
-    if len(x) == 0:
-        return {"mean": None, "std": None, "ci95": None}
-    if len(x) == 1:
-        return {"mean": float(x[0]), "std": None, "ci95": None}
-    std = float(x.std(ddof=1))
-    return {"mean": float(x.mean()), "std": std, "ci95": t95(len(x) - 1) * std / np.sqrt(len(x))}
+    st = mean_ci(values)
+    return {k: st[k] for k in ("mean", "std", "ci95")}
 
 
 def summarise(episodes: list[dict[str, Any]]) -> dict[str, Any]:
