@@ -15,6 +15,8 @@ from typing import Any, Literal, get_args
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
+from ars_dist.errors import BadInput
+
 # Who drives the ego in an evaluation: the trained linear policy, or a baseline the env runs itself
 # (IDM as ARS's null action, GLOSA, SUMO's own IDM). Policy files of other libraries add their own labels.
 Controller = Literal["ars", "idm", "glosa", "sumo_idm"]
@@ -23,7 +25,7 @@ BASELINES: tuple[str, ...] = CONTROLLERS[1:]
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.+-]{0,99}$")
 
 
-class ConfigError(ValueError):
+class ConfigError(BadInput):
     """A bad config: the message is one line and names the dotted key or the file."""
 
 
@@ -396,8 +398,11 @@ class Ars(_Section):
         return self
 
 
-# The platoon env's names in `workers.env` (the last one from before the package layout).
-PLATOON_ENVS = ("default", "ars_workers.platoon.env:PlatoonEnv", "workers.platoon_env:PlatoonEnv")
+# The platoon env's names in `workers.env`.
+PLATOON_ENVS = ("default", "ars_workers.platoon.env:PlatoonEnv")
+# Names from before the package layout (the worker side was installed as `workers`), refused naming today's.
+RENAMED_ENVS = {"workers.toy_env:make": "ars_workers.examples.toy_env:make",
+                "workers.platoon_env:PlatoonEnv": "ars_workers.platoon.env:PlatoonEnv"}
 
 
 class Workers(_Section):
@@ -418,6 +423,13 @@ class Workers(_Section):
         """Whether `env` names the platoon env (the one the IDM and GLOSA baselines drive, whose
         episodes have vehicles, energy and delay)."""
         return self.env in PLATOON_ENVS
+
+    @field_validator("env")
+    @classmethod
+    def _not_renamed(cls, value: str) -> str:
+        if value in RENAMED_ENVS:
+            raise ValueError(f"'{value}' is the name from before the package layout: use '{RENAMED_ENVS[value]}'")
+        return value
 
     @model_validator(mode="after")
     def _check(self) -> Workers:

@@ -10,13 +10,14 @@ from pathlib import Path
 import pytest
 
 from ars_dist.config import Config, ConfigError
-from ars_dist.experiments import evaluation, publish, results_tables, sweep
+from ars_dist.experiments import evaluation, sweep_grid, sweep_run
 from ars_dist.experiments.trainer import TrainState, train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store import checkpoints
 from ars_dist.store.run_files import RunDir, theta_sha256
 from ars_workers.platoon import contexts
 from ars_workers.platoon.env import PlatoonEnv
+from tools import publish, results_tables
 
 RANGES = {"demand_veh_per_hour": [200, 600], "green": [20, 40], "hdvs": [1, 3]}
 CONTEXTS = {"scenario.contexts": RANGES}
@@ -123,11 +124,11 @@ def test_one_policy_is_evaluated_in_each_context_on_the_test_seeds(ray_local, tm
     base = Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"
     (tmp_path / "g.yaml").write_text(GENERALIST.format(base=base))
     (tmp_path / "s.yaml").write_text(SPECIALISTS.format(base=base))
-    general, special = sweep.load_sweep(tmp_path / "g.yaml"), sweep.load_sweep(tmp_path / "s.yaml")
+    general, special = sweep_grid.load_sweep(tmp_path / "g.yaml"), sweep_grid.load_sweep(tmp_path / "s.yaml")
     pool = WorkerPool(general.base, 2)
     try:
-        (cell,) = sweep.run(general, pool, tmp_path / "runs" / "generalist")
-        sweep.run(special, pool, tmp_path / "runs" / "specialists")
+        (cell,) = sweep_run.run(general, pool, tmp_path / "runs" / "generalist")
+        sweep_run.run(special, pool, tmp_path / "runs" / "specialists")
         test_seeds = evaluation.split_seeds(general.base, "test", 2)
         for label, green in (("short", 20.0), ("long", 40.0)):
             done = cell["evaluated_in"][label]

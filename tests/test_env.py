@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from ars_dist.config import Config
+from ars_dist.config import Config, ConfigError
 from ars_workers.platoon import scenario as scenario_mod
 from ars_workers.platoon.env import PlatoonEnv
 from ars_workers.platoon.observation import ObservationLayout, observation_names
@@ -207,8 +207,10 @@ def test_the_envs_satisfy_the_env_protocol() -> None:
         assert isinstance(platoon, Env) and isinstance(platoon, PlatoonEnv)
         assert isinstance(ToyLinearEnv(), Env) and isinstance(resolve("ars_workers.examples.toy_env:make")(None), Env)
         assert not isinstance(object(), Env)
-        # a config written before the package layout (worker side installed as `workers`) still resolves
-        assert resolve("workers.toy_env:make") is resolve("ars_workers.examples.toy_env:make")
+        # a name from before the package layout (worker side installed as `workers`) is refused naming today's
+        with pytest.raises(ConfigError, match=r"^workers\.env: 'workers\.toy_env:make' is the name from before the "
+                           r"package layout: use 'ars_workers\.examples\.toy_env:make'$"):
+            Config().replace(**{"workers.env": "workers.toy_env:make"})
     finally:
         platoon.close()
 

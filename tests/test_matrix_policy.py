@@ -13,9 +13,12 @@ import pytest
 from ars_dist.algo import ars
 from ars_dist.algo.policy import LinearPolicy, stored_params_problem, theta_shape
 from ars_dist.config import Config
+from ars_dist.errors import BadInput
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store.run_files import RunDir, inspect, load_snapshot, theta_sha256
+from ars_dist.store.run_files import RunDir, theta_sha256
+from ars_dist.store.snapshots import inspect, load_snapshot
+from ars_dist.store.trust import check_trusted
 from ars_workers.examples import lqr_env
 from ars_workers.rollouts import run_rollout
 from tests.helpers import run_cli
@@ -85,7 +88,7 @@ def test_pendulum_is_bit_identical_on_1_and_2_workers(ray_local, tmp_path: Path)
     assert np.any(one.theta != 0)
     curve = RunDir(tmp_path / "w2").learning_curve()  # the final iteration always evaluates
     assert [(c["iteration"], c["episodes"], c["env_steps"]) for c in curve] == [(3, 24, 1440)]
-    from ars_dist.experiments.results_tables import episodes_to_threshold
+    from tools.results_tables import episodes_to_threshold
 
     assert episodes_to_threshold(curve, curve[0]["eval_return"]) == 24
     assert episodes_to_threshold(curve, curve[0]["eval_return"] + 1e-9) is None
@@ -166,7 +169,7 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
 def test_a_gymnasium_sweep_tabulates_returns(tmp_path: Path) -> None:
     """`ars-dist sweep` and `report` on a gymnasium task, and Mania et al.'s table from the published folder."""
     pytest.importorskip("gymnasium")
-    from ars_dist.experiments import publish, results_tables
+    from tools import publish, results_tables
 
     spec = tmp_path / "pend.yaml"
     spec.write_text(f"""
@@ -219,21 +222,18 @@ def test_a_matrix_run_resumes_bit_for_bit(ray_local, tmp_path: Path) -> None:
 
 def test_the_platoon_env_names_agree_with_the_factory() -> None:
     from ars_dist.config import PLATOON_ENVS
-    from ars_workers.env_factory import DEFAULT_ENV, RENAMED
+    from ars_dist.store.trust import BUILTIN_ENVS
+    from ars_workers.env_factory import DEFAULT_ENV
 
-    assert set(PLATOON_ENVS) == {"default", DEFAULT_ENV, *(k for k, v in RENAMED.items() if v == DEFAULT_ENV)}
+    assert set(PLATOON_ENVS) == {"default", DEFAULT_ENV} and set(PLATOON_ENVS) <= set(BUILTIN_ENVS)
     assert Config().workers.runs_platoon and not Config().replace(**LQR).workers.runs_platoon
 
 
 def test_trust_rule_for_gymnasium_ids() -> None:
     """A registered id runs gymnasium's own code; `gymnasium:pkg:Env-v0` would import pkg first: refused."""
-    import argparse
-
-    from ars_dist import cli
-
     plain = Config().replace(**{"workers.env": "gymnasium:Pendulum-v1"})
-    cli._check_trusted(plain, Path("run"), argparse.Namespace())  # no error
+    check_trusted(plain, Path("run"), [], trust=False)  # no error
     foreign = Config().replace(**{"workers.env": "gymnasium:some_pkg:Env-v0"})
-    with pytest.raises(cli.BadInput, match="names workers.env 'gymnasium:some_pkg:Env-v0', which is not built"):
-        cli._check_trusted(foreign, Path("run"), argparse.Namespace())
-    cli._check_trusted(foreign, Path("run"), argparse.Namespace(trust=True))  # --trust lets it through
+    with pytest.raises(BadInput, match="names workers.env 'gymnasium:some_pkg:Env-v0', which is not built"):
+        check_trusted(foreign, Path("run"), [], trust=False)
+    check_trusted(foreign, Path("run"), [], trust=True)  # --trust lets it through

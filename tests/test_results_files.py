@@ -15,8 +15,8 @@ import pytest
 import yaml
 
 from ars_dist.config import canonical_json, from_dict
-from ars_dist.experiments import publish, results_tables
 from ars_dist.store import provenance
+from tools import publish, results_tables
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
@@ -42,7 +42,7 @@ def test_the_readme_has_results_blocks() -> None:
 @pytest.mark.parametrize(("kind", "path", "text"), BLOCKS, ids=[f"{k}:{p}" for k, p, _t in BLOCKS])
 def test_readme_table_matches_its_results_file(kind: str, path: str, text: str) -> None:
     assert text.strip() == results_tables.render(kind, path, REPO).strip(), (
-        f"README block {kind} {path} is stale: run `python -m ars_dist.experiments.results_tables README.md`")
+        f"README block {kind} {path} is stale: run `python -m tools.results_tables README.md`")
 
 
 def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:

@@ -12,7 +12,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from ars_dist.experiments import report, results_tables, seed_stats, sweep
+from ars_dist.experiments import report, seed_stats, sweep_tables
+from tools import results_tables
 
 GLOSA = [-100.0, -110.0, -90.0, -120.0]  # one fixed controller on test seeds 1…4
 ARS = [[-80.0, -95.0, -70.0, -100.0],  # training seed 0: paired differences 20, 15, 20, 20 → 18.75
@@ -55,27 +56,27 @@ SPEC: Any = SimpleNamespace(name="hand", controllers=["ars", "idm", "glosa"], sp
 
 
 def test_the_ci_over_training_seeds_equals_a_hand_computation_and_not_the_pooled_one() -> None:
-    row = sweep.table_rows(SPEC, _cells())[0]
+    row = sweep_tables.table_rows(SPEC, _cells())[0]
     # per-seed means 18.75, 10, 1: mean 29.75 / 3 = 9.9167, sample std 8.8753, t(0.975, 2) = 4.303,
     # CI = 4.303 · 8.8753 / √3 = 22.05: the learner is level with GLOSA
     assert row["ars_minus_glosa_return"] == pytest.approx(9.916667, abs=1e-5)
     assert row["ars_minus_glosa_return_ci95"] == pytest.approx(22.0492, abs=1e-3)
     assert row["ars_minus_glosa_seeds"] == 3 and row["ars_vs_glosa_verdict"] == "level"
-    text = sweep.markdown(SPEC, [row])
+    text = sweep_tables.markdown(SPEC, [row])
     assert "| +9.92 ± 22.05 |" in text
     # pooled as if the 12 pairs were independent: std 8.7952, t(0.975, 11) = 2.201 → ± 5.59, "beyond the CI"
     assert "5.59" not in text
 
 
 def test_probability_of_improvement_and_the_crawl_fraction_by_hand() -> None:
-    row = sweep.table_rows(SPEC, _cells())[0]
+    row = sweep_tables.table_rows(SPEC, _cells())[0]
     # ARS's per-seed mean returns −86.25, −95, −104 are all above GLOSA's −105: P = 3/3, Wilson [0.4385, 1]
     assert (row["p_ars_over_glosa"], row["p_ars_over_glosa_hi"]) == (1.0, 1.0)
     assert row["p_ars_over_glosa_lo"] == pytest.approx(0.438503, abs=1e-6)
     # delays 70, 119, 161 s against IDM's 60 + 60: one crawl in three, Wilson [0.0615, 0.7923]
     assert (row["ars_crawl_k"], row["ars_crawl_n"]) == (1, 3)
     assert (row["ars_crawl_lo"], row["ars_crawl_hi"]) == pytest.approx((0.061492, 0.792340), abs=1e-6)
-    assert "| 1/3 [0.06–0.79] |" in sweep.markdown(SPEC, [row])
+    assert "| 1/3 [0.06–0.79] |" in sweep_tables.markdown(SPEC, [row])
 
 
 def test_two_learners_welch_and_the_bootstrap_probability_by_hand() -> None:
@@ -91,18 +92,18 @@ def test_two_learners_welch_and_the_bootstrap_probability_by_hand() -> None:
 
 
 def test_one_training_seed_prints_the_ci_of_one_fixed_policy_marked_and_no_verdict() -> None:
-    row = sweep.table_rows(SPEC, _cells()[:1])[0]
+    row = sweep_tables.table_rows(SPEC, _cells()[:1])[0]
     assert row["ars_minus_glosa_return_ci95"] is None
     # seed 0's pairs 20, 15, 20, 20: std 2.5, 3.182 · 2.5 / 2 = 3.98
     assert row["ars_minus_glosa_return_ci95_one_policy"] == pytest.approx(3.182 * 2.5 / 2)
-    text = sweep.markdown(SPEC, [row])
+    text = sweep_tables.markdown(SPEC, [row])
     assert "| +18.75 ± 3.98 ¹ |" in text and "not established (1 training seed)" in text
 
 
 def test_a_cut_episode_shows_in_the_cut_column_and_a_dagger_in_every_table(tmp_path: Path) -> None:
     cells = _cells(cut_seed=1)
-    row = sweep.table_rows(SPEC, cells)[0]
-    line = sweep.markdown(SPEC, [row]).splitlines()[4]
+    row = sweep_tables.table_rows(SPEC, cells)[0]
+    line = sweep_tables.markdown(SPEC, [row]).splitlines()[4]
     assert row["ars_cut_episodes"] == 1 and " †" in line.split(" | ")[2] and line.split(" | ")[5] == "1"
     (tmp_path / "s.json").write_text(json.dumps({"sweep": "hand", "cells": cells}))
     versus = results_tables.render("versus", "s.json", tmp_path).splitlines()

@@ -10,7 +10,9 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from ars_dist.experiments import report, sweep
+from ars_dist.config import ConfigError
+from ars_dist.experiments import report, sweep_grid, sweep_run, sweep_tables
+from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store import provenance
 from ars_dist.store.run_files import RunDir
@@ -35,11 +37,11 @@ def _png_size(path: Path) -> tuple[int, int]:
 
 
 @pytest.fixture(scope="module")
-def tiny_sweep(ray_local, tmp_path_factory) -> tuple[sweep.Sweep, Path, WorkerPool]:
+def tiny_sweep(ray_local, tmp_path_factory) -> tuple[sweep_grid.Sweep, Path, WorkerPool]:
     root = tmp_path_factory.mktemp("sweep")
     spec = root / "tiny.yaml"
     spec.write_text(SWEEP.format(base=Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"))
-    sw = sweep.load_sweep(spec)
+    sw = sweep_grid.load_sweep(spec)
     pool = WorkerPool(sw.base, 2)
     yield sw, root / "out", pool
     pool.shutdown()
@@ -48,7 +50,7 @@ def tiny_sweep(ray_local, tmp_path_factory) -> tuple[sweep.Sweep, Path, WorkerPo
 def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
     sw, out, pool = tiny_sweep
     assert [c.cell_id for c in sw.cells] == ["seed=0", "seed=1"]
-    results = sweep.run(sw, pool, out)
+    results = sweep_run.run(sw, pool, out)
     assert [r["values"] for r in results] == [{"seed": 0}, {"seed": 1}]
     # each cell keeps its learning curve: the final iteration's evaluation, after 2 × 2 rollouts
     assert [(p["iteration"], p["episodes"]) for p in results[0]["learning_curve"]] == [(1, 4)]
@@ -59,15 +61,15 @@ def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
     assert (out / "results.csv").read_text().startswith("training_seeds,")
     assert "| 2 |" in (out / "results.md").read_text()
     stamps = {p: p.stat().st_mtime_ns for p in out.glob("cells/*/run/metrics.jsonl")}
-    again = sweep.run(sw, pool, out)  # every cell finished: nothing is trained again
+    again = sweep_run.run(sw, pool, out)  # every cell finished: nothing is trained again
     assert again == results
     assert {p: p.stat().st_mtime_ns for p in out.glob("cells/*/run/metrics.jsonl")} == stamps
     # each cell keeps what made it, so a sweep resumed at a later commit still says which cell ran where
     head = provenance.git_commit()["commit"]
-    cells = sweep.cell_provenance(again)
+    cells = sweep_run.cell_provenance(again)
     assert set(cells) == {"seed=0", "seed=1"} and {c["commit"] for c in cells.values()} == {head}
     assert all(c["wall_s"] > 0 for c in cells.values())
-    summary = sweep.cells_summary(again)  # a resumed sweep's total is the cells' sum, not the last invocation's
+    summary = sweep_run.cells_summary(again)  # a resumed sweep's total is the cells' sum, not the last invocation's
     assert summary == {"cells_wall_s": round(sum(c["wall_s"] for c in cells.values()), 1), "cells_with_wall": 2,
                        "cell_commits": [head]}
     assert results[0]["provenance"]["config_sha256"] == {"seed=0": sw.cells[0].config.sha256()}
@@ -76,7 +78,7 @@ def test_tiny_sweep_runs_then_skips(tiny_sweep) -> None:
 def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
     sw, out, pool = tiny_sweep
     if not (out / "results.json").exists():
-        sweep.run(sw, pool, out)
+        sweep_run.run(sw, pool, out)
 
     page = report.report_sweep(out, pool) / "README.md"
     text = page.read_text()
@@ -109,11 +111,11 @@ def test_report_for_the_sweep_and_a_run(tiny_sweep) -> None:
 def test_report_on_a_published_sweep_redraws_what_its_files_hold(tiny_sweep, tmp_path: Path) -> None:
     """results/NAME keeps each cell's policy but no run directory: the report draws the figures again from
     the published files, the same bytes as from the sweep's own folder, and keeps its training curves."""
-    from ars_dist.experiments import publish
+    from tools import publish
 
     sw, out, pool = tiny_sweep
     if not (out / "results.json").exists():
-        sweep.run(sw, pool, out)
+        sweep_run.run(sw, pool, out)
     report.report_sweep(out, pool)
     if not (out / "provenance.json").exists():
         (out / "provenance.json").write_text("{}")  # the CLI's; not what is checked here
@@ -166,35 +168,36 @@ def test_smoothing_is_the_papers() -> None:
 def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
     spec = tmp_path / "tiny.yaml"
     spec.write_text(SWEEP.format(base=Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"))
-    sw = sweep.load_sweep(spec, grid=["seed=[3]", "scenario.platoon.hdvs=[1, 2]"])
+    sw = sweep_grid.load_sweep(spec, grid=["seed=[3]", "scenario.platoon.hdvs=[1, 2]"])
     assert [c.cell_id for c in sw.cells] == ["seed=3__hdvs=1", "seed=3__hdvs=2"]
     assert sw.cells[1].config.scenario.platoon.hdvs == 2 and sw.cells[1].config.seed == 3
-    with pytest.raises(sweep.ConfigError, match=r"--grid expects KEY=\[VALUE, …\] with a non-empty list, got 'seed=3'"):
-        sweep.load_sweep(spec, grid=["seed=3"])
+    with pytest.raises(ConfigError, match=r"--grid expects KEY=\[VALUE, …\] with a non-empty list, got 'seed=3'"):
+        sweep_grid.load_sweep(spec, grid=["seed=3"])
     # A finished cell made with another config (here: 1 iteration more) is refused, not silently reused.
     out = tmp_path / "out"
     cell = sw.cells[0]
     (out / "cells" / cell.cell_id).mkdir(parents=True)
     other = cell.config.replace(**{"ars.iterations": 2})
     (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": other.sha256()}))
-    with pytest.raises(sweep.ConfigError, match=r"result.json was made with another config than this sweep's cell"):
-        sweep.finished_cells(sw, out)
+    with pytest.raises(ConfigError, match=r"result.json was made with another config than this sweep's cell"):
+        SweepDir(out).finished_cells(sw)
     (out / "cells" / cell.cell_id / "result.json").write_text(json.dumps({"config_sha256": cell.config.sha256()}))
-    assert sweep.finished_cells(sw, out) == 1
+    assert SweepDir(out).finished_cells(sw) == 1
     # With the cell's run/config.yaml present, that file (read by this version) decides.
     RunDir.create(out / "cells" / cell.cell_id / "run", other)
-    with pytest.raises(sweep.ConfigError, match=r"made with another config"):
-        sweep.finished_cells(sw, out)
+    with pytest.raises(ConfigError, match=r"made with another config"):
+        SweepDir(out).finished_cells(sw)
     (out / "cells" / cell.cell_id / "run" / "config.yaml").write_text("ars: {iterations: -1}\n")
-    with pytest.raises(sweep.ConfigError, match=r"^finished cell seed=3__hdvs=1: .*ars\.iterations"):
-        sweep.finished_cells(sw, out)
+    with pytest.raises(ConfigError, match=r"^finished cell seed=3__hdvs=1: .*ars\.iterations"):
+        SweepDir(out).finished_cells(sw)
 
 
 def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
     """mdp.weights is a mapping: cells of one weight setting average into one row (table3)."""
     spec = tmp_path / "tiny.yaml"
     spec.write_text(SWEEP.format(base=Path(__file__).resolve().parents[1] / "configs" / "quickstart.yaml"))
-    sw = sweep.load_sweep(spec, grid=['mdp.weights=[{"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}]'])
+    weights = '[{"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}]'
+    sw = sweep_grid.load_sweep(spec, grid=[f"mdp.weights={weights}"])
 
     def result(weights: dict, seed: int, ars_wh: float) -> dict:
         metrics = {"stops_per_vehicle": 0.0, "return": -1.0}
@@ -205,11 +208,11 @@ def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
     w16, w61 = {"energy": 1.0, "delay": 6.0}, {"energy": 6.0, "delay": 1.0}
     cut = result(w16, 1, 46.0)
     cut["controllers"]["ars"]["cut_episodes"] = 2  # its energy mean is over the others (evaluation.summarise)
-    rows = sweep.table_rows(sw, [result(w16, 0, 48.0), result(w61, 0, 20.0), cut, result(w61, 1, 24.0)])
+    rows = sweep_tables.table_rows(sw, [result(w16, 0, 48.0), result(w61, 0, 20.0), cut, result(w61, 1, 24.0)])
     assert [r["mdp.weights"] for r in rows] == [w16, w61]
     assert [r["ars_energy_wh"] for r in rows] == [47.0, 22.0] and rows[1]["ars_energy_saved_pct"] == 56.0
     assert [r["ars_cut_episodes"] for r in rows] == [2, 0]
-    table = sweep.markdown(sw, rows)
+    table = sweep_tables.markdown(sw, rows)
     assert "| 6.0/1.0 | 2 | 22.00 | 50.00 | 0.00 | 0 | 56.0% | -8.7% | 50.00 | 46.00 | 0.00 | 0 |" in table
     assert "| 1.0/6.0 | 2 | 47.00 † | 50.00 | 0.00 | 2 |" in table
 
@@ -219,11 +222,11 @@ def test_a_grid_key_named_like_a_controller_is_a_table_column() -> None:
     sw = SimpleNamespace(name="t", controllers=["ars", "idm"], split="validation")
     res = {"energy_per_vehicle_wh": 1.0, "delay_per_vehicle_s": 2.0, "stops_per_vehicle": 0.0, "return": -3.0}
     cells = [{"values": {"ars.step_size": a, "seed": 0}, "controllers": {"ars": res, "idm": res}} for a in (0.02, 0.1)]
-    text = sweep.markdown(sw, sweep.table_rows(sw, cells))
+    text = sweep_tables.markdown(sw, sweep_tables.table_rows(sw, cells))
     assert "| ars.step_size | seeds | ars energy/veh (Wh) |" in text and "| 0.02 | 1 | 1.00 |" in text
     cells = [{"values": {"ars": {"directions": k}, "seed": 0}, "controllers": {"ars": res, "idm": res}}
              for k in (8, 32)]
-    assert "| ars | seeds |" in sweep.markdown(sw, sweep.table_rows(sw, cells))
+    assert "| ars | seeds |" in sweep_tables.markdown(sw, sweep_tables.table_rows(sw, cells))
 
 
 def test_paired_differences_vs_glosa_by_hand() -> None:
@@ -233,7 +236,7 @@ def test_paired_differences_vs_glosa_by_hand() -> None:
     cell = {"controllers": {
         "ars": {"episodes": [ep(1, -10.0, 20.0, 50.0), ep(2, -14.0, 22.0, 52.0), ep(3, -30.0, 5.0, 900.0, "horizon")]},
         "glosa": {"episodes": [ep(1, -12.0, 30.0, 49.0), ep(2, -15.0, 31.0, 52.0), ep(3, -20.0, 33.0, 60.0)]}}}
-    out = sweep.paired_one_policy(cell, "ars", "glosa")
+    out = sweep_tables.paired_one_policy(cell, "ars", "glosa")
     assert out["ars_minus_glosa_return"] == pytest.approx((2.0 + 1.0 - 10.0) / 3)
     assert out["ars_minus_glosa_energy_wh"] == pytest.approx(-9.5)  # the cut episode has no energy to compare
     assert out["ars_minus_glosa_energy_wh_ci95"] == pytest.approx(12.706 * np.sqrt(0.5) / np.sqrt(2))  # std √½

@@ -9,6 +9,8 @@ from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from ars_dist.errors import BadInput
+
 
 @runtime_checkable
 class Env(Protocol):
@@ -27,19 +29,28 @@ class Env(Protocol):
     def close(self) -> None: ...
 
 
+@runtime_checkable
+class DrivesBaselines(Env, Protocol):
+    """A capability beyond `Env`: an env whose own controllers can drive the ego (the rule-based baselines
+    IDM and GLOSA, and SUMO's IDM), named in `ego_modes` and chosen at `reset`, and which can record each
+    decision step for the rollout logs when `record_decisions` is set. The platoon env has it; a
+    Gymnasium env or a user's factory need not."""
+
+    ego_modes: Sequence[str]
+    record_decisions: bool
+
+    def reset(self, seed: int, ego_mode: str = "policy") -> np.ndarray: ...
+
+
 EnvFactory = Callable[[Any], Env]
 
 DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
-# Names from before the package layout (the worker side was installed as `workers`): configs and run
-# folders written then still resolve.
-RENAMED = {"workers.toy_env:make": "ars_workers.examples.toy_env:make",
-           "workers.platoon_env:PlatoonEnv": DEFAULT_ENV}
 
 
 GYMNASIUM_PREFIX = "gymnasium:"
 
 
-class EnvFactoryError(ValueError):
+class EnvFactoryError(BadInput):
     """The env factory named in the config cannot be imported."""
 
 
@@ -65,7 +76,7 @@ def resolve(spec: str) -> EnvFactory:
         from ars_workers.from_gymnasium import factory as gymnasium_factory
 
         return gymnasium_factory(spec[len(GYMNASIUM_PREFIX):])
-    spec = DEFAULT_ENV if spec == "default" else RENAMED.get(spec, spec)
+    spec = DEFAULT_ENV if spec == "default" else spec
     if spec == DEFAULT_ENV:
         return platoon_env
     module_name, _, attr = spec.partition(":")
@@ -81,10 +92,28 @@ def resolve(spec: str) -> EnvFactory:
 
 def preflight(config: Any) -> None:
     """What can be checked about `workers.env` in the driver before any worker starts: the factory imports,
-    and a Gymnasium env is built once and closed, so a discrete or image space and an unknown
-    `workers.env_kwargs` key are one EnvFactoryError here, not a worker failing three times."""
+    a Gymnasium env is built once and closed (so a discrete or image space and an unknown
+    `workers.env_kwargs` key are one EnvFactoryError here, not a worker failing three times), and the
+    platoon scenario's files are read."""
     resolve(config.workers.env)
     if config.workers.env.startswith(GYMNASIUM_PREFIX):
         from ars_workers.from_gymnasium import GymnasiumEnv
 
         GymnasiumEnv(config.workers.env[len(GYMNASIUM_PREFIX):], config).close()
+    if config.workers.runs_platoon:
+        _check_scenario(config)
+
+
+def _check_scenario(config: Any) -> None:
+    """The platoon env's inputs, read as XML without SUMO: a combustion fleet's emission classes, and a user's
+    network, route and signals (so a bad one is one line before any worker starts)."""
+    from ars_workers.platoon.scenario import ScenarioError, check_emission_class
+    from ars_workers.route.scenario import check
+
+    try:
+        if config.scenario.vehicles.has_combustion:
+            check_emission_class(config.scenario)
+        if config.scenario.kind == "network":
+            check(config.scenario, config.mdp)
+    except ScenarioError as err:
+        raise EnvFactoryError(str(err)) from None

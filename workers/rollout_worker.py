@@ -20,8 +20,7 @@ from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import BASELINES, CONTROLLERS, Config, from_dict
 from ars_dist.protocol import ConfigHandle, Done, EpisodeInfo, EpisodeTask, PairResult, PairTask, Params
-from ars_workers.env_factory import Env, action_dim, resolve
-from ars_workers.platoon.env import PlatoonEnv
+from ars_workers.env_factory import DrivesBaselines, Env, action_dim, resolve
 from ars_workers.rollouts import run_rollout
 
 MAX_ENVS = 8  # configs kept per worker; more are rebuilt on demand (the scenario files stay cached)
@@ -50,7 +49,7 @@ class RolloutWorker:
                 built = from_dict(ray.get(handle.ref))
                 self._envs[handle.config_id] = (built, resolve(built.workers.env)(built))
             config, env = self._envs[handle.config_id]
-        if isinstance(env, PlatoonEnv):
+        if isinstance(env, DrivesBaselines):
             env.record_decisions = record
         return config, env
 
@@ -102,8 +101,6 @@ class RolloutWorker:
                 raise ValueError("controller 'ars' needs a policy")
             rollout = run_rollout(env, task.seed, LinearPolicy(*params))
         elif controller in BASELINES:
-            if not isinstance(env, PlatoonEnv):
-                raise ValueError(f"controller '{controller}' needs the platoon env")
             # the env drives every CAV itself; the action it ignores is one per CAV (one state row each)
             rollout = run_rollout(env, task.seed, lambda obs: np.zeros(np.shape(obs)[:-1]), ego_mode=controller)
         else:

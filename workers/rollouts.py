@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_workers.env_factory import Env
+from ars_workers.env_factory import DrivesBaselines, Env
 
 
 @dataclass
@@ -23,8 +23,13 @@ class Rollout:
 
 def run_rollout(env: Env, seed: int, act: Callable[[np.ndarray], float | np.ndarray],
                 ego_mode: str | None = None) -> Rollout:
-    """One episode of `act` on `env`; `ego_mode` (platoon env only) lets the env drive the ego itself."""
-    obs = env.reset(seed) if ego_mode is None else env.reset(seed, ego_mode=ego_mode)  # type: ignore[call-arg]
+    """One episode of `act` on `env`; `ego_mode` (an env that DrivesBaselines) lets the env drive the ego."""
+    if ego_mode is None:
+        obs = env.reset(seed)
+    elif isinstance(env, DrivesBaselines) and ego_mode in env.ego_modes:
+        obs = env.reset(seed, ego_mode=ego_mode)
+    else:
+        raise ValueError(f"controller '{ego_mode}' needs an env that drives the ego itself (the platoon env)")
     visited = [obs]
     total = 0.0
     done = False

@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import platform
 import resource
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -228,3 +229,21 @@ def run_env(config: Config, directions: tuple[int, ...] = (8, 32, 64, 128, 230))
     # the last iteration evaluates (final), so the first is the plain one
     out["driver_overhead"] = float(np.mean([1 - r["rollout_wall_s"] / r["wall_s"] for r in rows]))
     return out
+
+
+def measure(config: Config, episodes: int, growth: bool) -> dict[str, Any]:
+    """`ars-dist bench`: the platoon env's ratios (`run`) or any env's (`run_env`), on a local Ray of two
+    CPUs started here, with the document's provenance."""
+    from ars_dist.errors import BadInput
+    from ars_dist.pool import ray_session
+
+    platoon = config.workers.runs_platoon
+    if growth and not platoon:
+        raise BadInput("--growth measures the platoon env (n, demand); workers.env is " + repr(config.workers.env))
+    ray_session.start(None, 2)
+    print("benchmarking (a few minutes)…", file=sys.stderr, flush=True)
+    started = time.perf_counter()
+    result = run(config, episodes=episodes, growth=growth) if platoon else run_env(config)
+    result["provenance"] = provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                                              {"config": config.sha256()})
+    return result

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from ars_dist.algo.mlp_policy import MLPSpec
-from ars_dist.config import Config
+from ars_dist.config import BASELINES, CONTROLLERS, Config
 from ars_dist.experiments.seed_stats import crossed, mean_ci
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.protocol import VEHICLE_KEYS, EpisodeTask
@@ -19,6 +19,32 @@ def eval_seeds(config: Config, episodes: int | None = None) -> list[int]:
     """The seeds of the evaluations during training: validation seeds from `eval.seeds_from`."""
     first = config.eval.seeds_from
     return list(range(first, first + (episodes or config.eval.episodes)))
+
+
+def choose_controllers(config: Config, requested: str | None, external: Sequence[str],
+                       has_policy: bool) -> list[str]:
+    """`--controllers` resolved against what can run: by default ARS beside a policy, then the policy files
+    (`external` labels), then IDM, the reference; IDM alone for a config. IDM and GLOSA drive the platoon
+    env's ego: elsewhere only policies run. ValueError names a controller that cannot."""
+    platoon = config.workers.runs_platoon
+    if not platoon:
+        baselines = [c.strip() for c in (requested or "").split(",") if c.strip() in BASELINES]
+        if baselines:
+            raise ValueError(f"--controllers {baselines[0]}: a baseline of the platoon env, but workers.env is "
+                             f"'{config.workers.env}'")
+    default = "ars,idm" if has_policy else "idm"
+    controllers = [c.strip() for c in (requested or (default if platoon else "ars")).split(",") if c.strip()]
+    if not controllers and not external:
+        raise ValueError(f"--controllers '{requested}' names no controller")
+    if "ars" in controllers and not has_policy:
+        raise ValueError("--controllers ars needs a run directory or policy file, not a config")
+    unknown = next((c for c in controllers if c not in CONTROLLERS and c not in external), None)
+    if unknown is not None:
+        raise ValueError(f"--controllers: unknown controller '{unknown}' (choose from {', '.join(CONTROLLERS)} or "
+                         "a --policy label)")
+    if requested is None:  # the policy files go before IDM, the reference, as ARS does
+        return [c for c in controllers if c != "idm"] + list(external) + (["idm"] if platoon else [])
+    return controllers + [label for label in external if label not in controllers]
 
 
 def split_seeds(config: Config, split: str, episodes: int) -> list[int]:

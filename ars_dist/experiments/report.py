@@ -13,9 +13,11 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist.experiments import evaluation, seed_stats, sweep
+from ars_dist.experiments import evaluation, seed_stats, sweep_tables
+from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store.run_files import METRICS_FILE, POLICY_FILE, PolicySnapshot, RunDir, load_snapshot
+from ars_dist.store.run_files import METRICS_FILE, PolicySnapshot, RunDir
+from ars_dist.store.snapshots import load_snapshot
 
 SMOOTHING = 0.8  # the paper's R_k ← 0.8 R_{k−1} + 0.2 R_k
 FIG_DPI = 100
@@ -243,14 +245,14 @@ def evaluated_at_weights(folder: Path, label: str, sweep_dir: Path | None = None
     its controller named `label`), as sweep-shaped cells for `weight_series`. With `sweep_dir`, each must be
     evaluated on the sweep's MDP and seeds at its ω (ValueError otherwise): a line beside the sweep's compares
     the same episodes."""
-    by_label = sweep.cells_by_weights(sweep_dir / "results.json") if sweep_dir else {}
+    by_label = sweep_tables.cells_by_weights(sweep_dir / "results.json") if sweep_dir else {}
     cells = []
     for path in sorted(folder.glob("*/eval.json")):
         doc = json.loads(path.read_text())
         if label in doc.get("controllers", {}):
             if sweep_dir:
-                sweep.check_beside_sweep(path, doc, by_label, sweep_dir / "results.json")
-            cells.append({"values": {"mdp.weights": sweep.evaluated_weights(path, doc)},
+                sweep_tables.check_beside_sweep(path, doc, by_label, sweep_dir / "results.json")
+            cells.append({"values": {"mdp.weights": sweep_tables.evaluated_weights(path, doc)},
                           "controllers": {label: doc["controllers"][label]}})
     return cells
 
@@ -393,12 +395,6 @@ def report_run(run_dir: Path, pool: WorkerPool, episodes: int = 5, compare: dict
     return out
 
 
-def cell_policy(sweep_dir: Path, cell: str) -> Path:
-    """A sweep cell's policy: its run directory in the sweep's own folder, its policy.npz once published."""
-    run = sweep_dir / "cells" / cell / "run"
-    return run if run.is_dir() else sweep_dir / "cells" / cell / POLICY_FILE
-
-
 def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | None = None) -> Path:
     """Figures and page for a sweep; the episodes it needs run on `pool` (the caller owns it). `compare`:
     baselines evaluated at the sweep's ω on their own (label → folder of */eval.json), drawn beside the
@@ -418,7 +414,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
     curves = (["## Training curves (seeds overlaid)", "", "![training curves](training.png)", ""]
               if (out / "training.png").is_file() else [])
     table = (sweep_dir / "results.md").read_text().split("\n", 2)[-1]
-    first = load_snapshot(cell_policy(sweep_dir, doc["cells"][0]["cell"]))
+    first = load_snapshot(SweepDir(sweep_dir).cell_policy(doc["cells"][0]["cell"]))
     if not first.config.workers.runs_platoon:  # no vehicles: the table and the training curves
         lines = [f"# Sweep report: {doc['sweep']}", "", "## Results (mean over training seeds)", "", table, "",
                  *curves]
@@ -438,7 +434,7 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
     picked = [names[i] for i in sorted({0, len(names) // 2, len(names) - 1})]
     rows, seed = [], None
     for name in picked:
-        snap = load_snapshot(cell_policy(sweep_dir, groups[name][0]["cell"]))
+        snap = load_snapshot(SweepDir(sweep_dir).cell_policy(groups[name][0]["cell"]))
         seed = snap.config.seeds.test[0]
         episodes = _trajectories(pool, snap, seed)
         rows.append({f"ARS {name}".strip(): episodes["ars"], "IDM": episodes["idm"]})

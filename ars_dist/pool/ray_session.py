@@ -13,6 +13,8 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from ars_dist.errors import BadInput
+
 log = logging.getLogger(__name__)
 
 LOCAL_OBJECT_STORE_BYTES = 256 * 1024**2
@@ -35,7 +37,7 @@ def handle_sigterm() -> Any:
     return signal.signal(signal.SIGTERM, _raise_terminated)
 
 
-class ClusterUnreachable(ConnectionError):
+class ClusterUnreachable(BadInput):
     """`--address` names no reachable Ray cluster."""
 
 

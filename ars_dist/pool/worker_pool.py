@@ -275,3 +275,13 @@ class WorkerPool:
             ray.kill(actor)
         self.actors = []
         self._health = []
+
+
+def start_pool(config: Config, workers: int | None, address: str | None) -> WorkerPool:
+    """Ray (a local session, or the cluster at `address`) and `workers` actors (default workers.count);
+    on a cluster the actors spread over its nodes."""
+    from ars_dist.pool import ray_session
+
+    count = workers or config.workers.count
+    ray_session.start(address, count)
+    return WorkerPool(config, count, spread=address is not None)

@@ -24,6 +24,7 @@ from ars_dist import __version__
 from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, from_dict
+from ars_dist.errors import BadInput
 from ars_dist.store.run_files import PolicySnapshot
 
 log = logging.getLogger(__name__)
@@ -34,7 +35,7 @@ META_FILE = "meta.json"
 MANIFEST_FILE = "MANIFEST.json"
 
 
-class CheckpointError(ValueError):
+class CheckpointError(BadInput):
     """No usable checkpoint, or one that does not fit the config given."""
 
 

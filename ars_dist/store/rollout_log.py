@@ -26,7 +26,9 @@ from typing import Any
 import orjson
 
 from ars_dist.config import Config
+from ars_dist.errors import BadInput
 from ars_dist.protocol import VEHICLE_KEYS
+from ars_dist.store.run_files import atomic_write_bytes
 
 STEP_TOPIC, EPISODE_TOPIC, ITERATION_TOPIC = "/rollout/step", "/rollout/episode", "/training/iteration"
 _NUMBER = {"type": "number"}
@@ -270,3 +272,16 @@ def steps_csv(steps: list[dict[str, Any]]) -> str:
     writer.writeheader()
     writer.writerows(flat)
     return buffer.getvalue()
+
+
+def export_episode(run_dir: Path, episode: str, csv_path: Path) -> int:
+    """`ITERATION:EPISODE`'s steps written to `csv_path` (atomically); how many. BadInput names a bad or
+    unknown episode."""
+    iteration, sep, number = episode.partition(":")
+    if not sep or not iteration.isdigit() or not number.isdigit():
+        raise BadInput(f"--episode expects ITERATION:EPISODE (integers), got '{episode}'")
+    steps = list(episode_steps(run_dir, int(iteration), int(number)))
+    if not steps:
+        raise BadInput(f"no step records for episode {episode} in {run_dir}/rollouts")
+    atomic_write_bytes(csv_path, steps_csv(steps).encode())
+    return len(steps)

@@ -16,6 +16,7 @@ import numpy as np
 from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
+from ars_dist.errors import BadInput
 from ars_dist.store.run_lock import is_only_lock
 
 CONFIG_FILE = "config.yaml"
@@ -24,7 +25,7 @@ POLICY_FILE = "policy.npz"
 INPUTS_FILE = "inputs.json"  # sha256 of every file the config names (network, additional, route files)
 
 
-class RunFileError(ValueError):
+class RunFileError(BadInput):
     """A run directory or policy file is missing or unreadable."""
 
 
@@ -127,36 +128,6 @@ def load_policy(path: Path) -> PolicySnapshot:
         raise  # already names the file and the damage
     except (ValueError, TypeError) as err:
         raise RunFileError(f"policy file {path} is damaged: {err}") from None
-
-
-def load_snapshot(target: Path) -> PolicySnapshot:
-    """A run directory, a policy .npz or a checkpoint directory → its policy."""
-    from ars_dist.store import checkpoints
-
-    if target.is_dir() and (target / checkpoints.MANIFEST_FILE).exists():
-        try:
-            ckpt = checkpoints.load_dir(target)
-        except checkpoints.CheckpointError as err:
-            raise RunFileError(str(err)) from None
-        return PolicySnapshot(ckpt.theta, ckpt.stats, ckpt.iteration, ckpt.config, ckpt.observation_names)
-    if target.is_dir():
-        path = target / POLICY_FILE
-        if not path.exists():
-            raise RunFileError(f"{target} holds no {POLICY_FILE} (is it a run directory or a checkpoint?)")
-        return load_policy(path)
-    if not target.exists():
-        raise RunFileError(f"no such run directory, checkpoint or policy file: {target}")
-    return load_policy(target)
-
-
-def inspect(target: Path) -> dict[str, Any]:
-    snap = load_snapshot(target)
-    return {
-        "iteration": snap.iteration,
-        "theta_sha256": theta_sha256(snap.theta),
-        "obs_count": snap.stats.count,
-        "config_sha256": snap.config.sha256(),
-    }
 
 
 def input_files(config: Config) -> list[str]:

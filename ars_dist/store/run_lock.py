@@ -11,10 +11,12 @@ import os
 import socket
 from pathlib import Path
 
+from ars_dist.errors import BadInput
+
 LOCK_FILE = ".lock"
 
 
-class FolderBusy(Exception):
+class FolderBusy(BadInput):
     """Another live process writes this folder."""
 
 
@@ -56,3 +58,22 @@ class FolderLock:
 def is_only_lock(folder: Path) -> bool:
     """True when the folder is missing, empty, or holds only a lock file (a fresh run may start there)."""
     return not folder.exists() or all(p.name == LOCK_FILE for p in folder.iterdir())
+
+
+_HELD: list[FolderLock] = []
+
+
+def hold(folder: Path, what: str) -> None:
+    """Become the only writer of `folder` until `release_held` (the command's end); `what` names the flag
+    in the refusal when the folder cannot be written."""
+    try:
+        _HELD.append(FolderLock(folder).acquire())
+    except FolderBusy:
+        raise
+    except OSError as err:
+        raise BadInput(f"{what} {folder}: cannot write there ({err.strerror or err})") from None
+
+
+def release_held() -> None:
+    while _HELD:
+        _HELD.pop().release(discard_empty=True)

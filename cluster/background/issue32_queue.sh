@@ -11,7 +11,7 @@
 # and the residual policy at 5 training seeds at ω 1/6, 1/1, 6/1, the headline on 100 fresh test seeds,
 # then the sweeps published before cells kept their policies. Lane B (one process beside lane A, once the
 # seeds5 sweeps are done): PPO-DR and DDPG-DR at training seeds 1 and 2 at the same ω. Publish each
-# finished piece into results/ from the main checkout (python -m ars_dist.experiments.publish …).
+# finished piece into results/ from the main checkout (python -m tools.publish …).
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate

@@ -101,6 +101,8 @@ class _Episode:
 class PlatoonEnv:
     """One libsumo simulation of the 1+n platoon; one instance per process (libsumo's limit)."""
 
+    ego_modes = EGO_MODES  # DrivesBaselines: the rule-based controllers drive the ego at reset
+
     def __init__(self, config: Config, *, cache_dir: Path | None = None, record_steps: bool = False):
         ensure_sumo_home()
         self.backend = config.workers.backend

@@ -2,8 +2,8 @@
 
 A README table sits between `<!-- results: KIND PATH -->` and `<!-- /results -->`; `render(KIND, PATH)`
 rebuilds it from the file, so a test can fail when the README and the results drift apart.
-`python -m ars_dist.experiments.results_tables README.md [--write]` prints every block as the files say it should
-be (or rewrites them in place). Copying a sweep into results/ is `ars_dist.experiments.publish`.
+`python -m tools.results_tables README.md [--write]` prints every block as the files say it should
+be (or rewrites them in place). Copying a sweep into results/ is `tools.publish`.
 """
 
 from __future__ import annotations
@@ -20,29 +20,10 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ars_dist.experiments import evaluation, seed_stats
-from ars_dist.experiments import sweep as sweep_mod
+from ars_dist.experiments import evaluation, seed_stats, sweep_tables
+from tools.paper_numbers import PAPER_ARS_TABLE2, PAPER_ARS_TABLE3, PAPER_DRL_TABLE3, PAPER_IDM
 
 BLOCK = re.compile(r"<!-- results: (\S+) (\S+) -->\n(.*?)<!-- /results -->", re.S)
-PAPER_IDM = {"delay_per_vehicle_s": 57.98, "energy_per_vehicle_wh": 612.42 / 4}  # Table II, 1+3
-# The paper's ARS rows, per vehicle (delay s, energy Wh): Table II gives the 1+3 platoon's total energy (÷ 4 here),
-# Table III (tab:sen) per vehicle already, keyed by ω1/ω2.
-# The paper's "ARS with DR" stands beside both readings of DR: the re-timed ER and energy plus distance.
-PAPER_ARS_TABLE2 = {"episodic": (165.22, 104.81 / 4), "distributed": (239.78, 156.85 / 4),
-                    "distributed_distance": (239.78, 156.85 / 4)}
-PAPER_ARS_TABLE3 = {"1/1": (133.84, 59.30), "1/2": (103.24, 92.99), "1/3": (96.38, 79.54), "1/4": (77.04, 83.48),
-                    "1/5": (61.04, 81.58), "1/6": (55.11, 70.98), "2/1": (164.64, 29.03), "3/1": (167.71, 31.55),
-                    "4/1": (163.78, 29.84), "5/1": (163.41, 29.73), "6/1": (165.78, 26.79)}
-
-# The paper's DRL columns of Table III (tab:sen), per vehicle (delay s, energy Wh), keyed by ω1/ω2.
-PAPER_DRL_TABLE3 = {
-    "ppo-dr": {"1/1": (116.24, 99.47), "1/2": (107.44, 126.26), "1/3": (78.71, 106.04), "1/4": (96.77, 124.78),
-               "1/5": (124.84, 106.10), "1/6": (98.64, 88.01), "2/1": (72.78, 113.87), "3/1": (67.78, 95.69),
-               "4/1": (90.91, 112.64), "5/1": (98.91, 102.88), "6/1": (154.18, 48.40)},
-    "ddpg": {"1/1": (61.78, 89.78), "1/2": (162.51, 78.27), "1/3": (81.91, 106.77), "1/4": (81.98, 111.74),
-             "1/5": (162.24, 77.70), "1/6": (161.71, 77.94), "2/1": (151.91, 77.81), "3/1": (79.64, 111.56),
-             "4/1": (165.38, 77.79), "5/1": (159.24, 78.39), "6/1": (162.04, 69.68)},
-}
 
 
 def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
@@ -98,7 +79,7 @@ def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
     """Per cell of a sweep (one trained policy each): a and b's return, energy and delay (mean ± 95 % CI over
     the evaluation seeds: the variation of that one fixed policy) and the paired differences, with the verdict
     of issue 11's criterion for that policy. Where a grid point has several training seeds, a row over them
-    follows its cells: the training seed as the unit (sweep.versus_over_seeds), which is what a claim about
+    follows its cells: the training seed as the unit (sweep_tables.versus_over_seeds), which is what a claim about
     the learner rests on."""
     doc = _load(path)
     several_seeds = len({c["values"].get("seed") for c in doc["cells"]}) > 1
@@ -106,7 +87,7 @@ def versus(path: Path, a: str = "ars", b: str = "glosa") -> str:
              f"| {a} delay/veh (s) | {b} delay/veh (s) | {a} − {b} energy | {a} − {b} delay | {a} stops/veh "
              f"| {b} stops/veh | cut ({a}/{b}) | verdict |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---|"]
-    for _point_values, members in sweep_mod.by_grid_point(doc["cells"]):
+    for _point_values, members in sweep_tables.by_grid_point(doc["cells"]):
         for cell in members:
             lines.append(_versus_cell_row(cell, a, b, several_seeds))
         if len(members) > 1:
@@ -130,7 +111,7 @@ def _cut_mark(*results: dict[str, Any]) -> str:
 
 def _versus_cell_row(cell: dict[str, Any], a: str, b: str, several_seeds: bool) -> str:
     ra, rb = cell["controllers"][a], cell["controllers"][b]
-    d = sweep_mod.paired_one_policy(cell, a, b)  # one fixed policy: its test seeds are the pairs
+    d = sweep_tables.paired_one_policy(cell, a, b)  # one fixed policy: its test seeds are the pairs
     diff = {key: evaluation.signed(d[f"{a}_minus_{b}_{key}"], d[f"{a}_minus_{b}_{key}_ci95"])
             for key in ("return", "energy_wh", "delay_s")}
     ret, ret_ci = d[f"{a}_minus_{b}_return"], d[f"{a}_minus_{b}_return_ci95"] or 0.0
@@ -155,8 +136,8 @@ def _versus_seeds_row(members: list[dict[str, Any]], a: str, b: str) -> str:
     """A grid point over its training seeds: a's mean ± CI over seeds, b's (a fixed controller) over its
     episodes, the paired differences per training seed then over seeds, P(a > b) and the verdict."""
     ctl = [m["controllers"] for m in members]
-    stats = sweep_mod.versus_over_seeds(members, a, b)
-    paired = sweep_mod.versus_cells(stats, a, b)
+    stats = sweep_tables.versus_over_seeds(members, a, b)
+    paired = sweep_tables.versus_cells(stats, a, b)
     cut_a = sum(c[a].get("cut_episodes", 0) for c in ctl)
     cut_b = ctl[0][b].get("cut_episodes", 0)
     mark_a = " †" if cut_a else ""
@@ -181,7 +162,7 @@ def pooling_table(*paths: Path) -> str:
     lines = ["| sweep | grid point | training seeds × test seeds | pooled: ARS − GLOSA return | pooled verdict "
              "| over training seeds: ARS − GLOSA return | verdict |", "|---|---|---|---:|---|---:|---|"]
     for path in paths:
-        for _grid, members in sweep_mod.by_grid_point(_load(path)["cells"]):
+        for _grid, members in sweep_tables.by_grid_point(_load(path)["cells"]):
             pooled = [d for m in members for d in seed_stats.paired_per_seed(m, "ars", "glosa")["return"]]
             flat = seed_stats.mean_ci(pooled)
             over = seed_stats.paired_over_seeds(members, "ars", "glosa")
@@ -208,7 +189,7 @@ def headline_table(folder: Path) -> str:
     first = next(iter(docs.values()))
     for name, doc in docs.items():
         same = (doc["seeds"] == first["seeds"] and doc["config"]["scenario"] == first["config"]["scenario"]
-                and sweep_mod.measured_mdp(doc["config"]) == sweep_mod.measured_mdp(first["config"]))
+                and sweep_tables.measured_mdp(doc["config"]) == sweep_tables.measured_mdp(first["config"]))
         if not same:
             raise ValueError(f"headline table: {folder / name}.json is not on the seeds, scenario and MDP of the "
                              "others")
@@ -228,7 +209,7 @@ def headline_table(folder: Path) -> str:
         cut = sum(r.get("cut_episodes", 0) for r in results)
         versus = ["–", "–", "–"]
         if glosa is not None and controller not in seed_stats.FIXED_CONTROLLERS:
-            cells = sweep_mod.versus_cells(sweep_mod.versus_over_seeds(members, controller, "glosa"), controller,
+            cells = sweep_tables.versus_cells(sweep_tables.versus_over_seeds(members, controller, "glosa"), controller,
                                            "glosa")
             versus = [cells[0], cells[3], cells[4]]  # the return, P(> GLOSA), the verdict
         fixed = controller in seed_stats.FIXED_CONTROLLERS
@@ -261,7 +242,7 @@ def sweep_table(path: Path) -> str:
     controllers = [c for c in ("ars", "idm", "glosa") if cells and c in cells[0]["controllers"]]
     spec: Any = SimpleNamespace(name=doc["sweep"], controllers=controllers,
                            split=cells[0].get("split", "test") if cells else "test")
-    text = sweep_mod.markdown(spec, sweep_mod.table_rows(spec, cells))
+    text = sweep_tables.markdown(spec, sweep_tables.table_rows(spec, cells))
     return text.split("\n", 2)[-1]  # without the "# Sweep NAME" heading
 
 
@@ -390,15 +371,15 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
              + ("| ARS energy/veh (Wh) " if sweep else "") + "| stops/veh | cut | return "
              + ("| ARS − controller return | P(ARS > controller) | verdict " if sweep else "") + "| train wall (s) |",
              "|---|---|" + "---:|" * (16 if sweep else 11)]
-    ars = sweep_mod.cells_by_weights(sweep) if sweep else {}
+    ars = sweep_tables.cells_by_weights(sweep) if sweep else {}
     groups: dict[tuple[float, str, str], list[tuple[dict[str, Any], float | None]]] = {}
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
-        ratio, label = sweep_mod.weights_label(sweep_mod.evaluated_weights(path, doc))
+        ratio, label = sweep_tables.weights_label(sweep_tables.evaluated_weights(path, doc))
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
         if sweep:
-            sweep_mod.check_beside_sweep(path, doc, ars, sweep)
+            sweep_tables.check_beside_sweep(path, doc, ars, sweep)
         for name, res in doc["controllers"].items():
             groups.setdefault((ratio, name, label), []).append((res, wall))
     counts = set()
@@ -593,7 +574,7 @@ def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
     (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
     if set(point) == {"mdp.weights"}:
-        label = sweep_mod.weights_label(point["mdp.weights"])[1]
+        label = sweep_tables.weights_label(point["mdp.weights"])[1]
         return label, PAPER_ARS_TABLE3.get(label)
     if set(point) == {"mdp.reward"}:
         return str(point["mdp.reward"]), PAPER_ARS_TABLE2.get(point["mdp.reward"])
@@ -618,7 +599,7 @@ def paper_table(path: Path) -> str:
     if len(idms) != 1:  # one IDM row: the grid (weights, reward) must not change the scenario IDM drives in
         raise ValueError(f"paper table: {path} has {len(idms)} different IDM results, one expected")
     idm = cells[0]["controllers"]["idm"]
-    for point, members in sweep_mod.by_grid_point(cells):
+    for point, members in sweep_tables.by_grid_point(cells):
         label, paper = _paper_row(point)
         ctl = [m["controllers"] for m in members]
         delay, energy = (_over_seeds(ctl, "ars", k) for k in ("delay_per_vehicle_s", "energy_per_vehicle_wh"))

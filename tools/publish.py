@@ -1,6 +1,6 @@
 """Copy a finished sweep's small files into `results/NAME`, all or nothing.
 
-`python -m ars_dist.experiments.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
+`python -m tools.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
 config, result (with its own provenance) and final policy, the report figures — no checkpoints, no MCAP.
 The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
 an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
@@ -18,14 +18,14 @@ import sys
 import tempfile
 from pathlib import Path
 
-from ars_dist.experiments import sweep as sweep_mod
+from ars_dist.experiments.sweep_dir import SweepDir
+from ars_dist.experiments.sweep_run import cells_summary
 
-SWEEP_FILES = ("results.json", "results.csv", "results.md", "provenance.json")
 CELL_FILES = ("run/config.yaml", "run/policy.npz", "result.json")
 
 
 def publish(sweep_dir: Path, dest: Path) -> None:
-    missing = [name for name in SWEEP_FILES if not (sweep_dir / name).is_file()]
+    missing = [name for name in SweepDir.TABLES if not (sweep_dir / name).is_file()]
     if missing:
         raise FileNotFoundError(f"{sweep_dir} is not a finished sweep: no {', '.join(missing)}")
     dest.parent.mkdir(parents=True, exist_ok=True)
@@ -41,11 +41,11 @@ def publish(sweep_dir: Path, dest: Path) -> None:
 
 
 def _copy(sweep_dir: Path, out: Path) -> None:
-    for name in SWEEP_FILES:
+    for name in SweepDir.TABLES:
         shutil.copy2(sweep_dir / name, out / name)
     prov = json.loads((out / "provenance.json").read_text())
     if "cells_wall_s" not in prov:  # written by a version before sweeps summed their cells' walls
-        prov.update(sweep_mod.cells_summary(json.loads((out / "results.json").read_text())["cells"]))
+        prov.update(cells_summary(json.loads((out / "results.json").read_text())["cells"]))
         (out / "provenance.json").write_text(json.dumps(prov, indent=1) + "\n")
     for cell in sorted((sweep_dir / "cells").iterdir()):
         (out / "cells" / cell.name).mkdir(parents=True, exist_ok=True)
@@ -96,7 +96,7 @@ def exchange(a: Path, b: Path) -> bool:
 def main(argv: list[str] | None = None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
     if len(args) != 2:
-        print("usage: python -m ars_dist.experiments.publish SWEEP_DIR results/NAME", file=sys.stderr)
+        print("usage: python -m tools.publish SWEEP_DIR results/NAME", file=sys.stderr)
         return 2
     try:
         publish(Path(args[0]), Path(args[1]))

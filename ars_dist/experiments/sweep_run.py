@@ -1,0 +1,149 @@
+"""Running a sweep on one shared pool of Ray actors: `sweep.parallel` cells' trainings in flight at once,
+each followed by its evaluation; the baselines are evaluated once per scenario and MDP and shared."""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ars_dist.config import Config
+from ars_dist.experiments import evaluation
+from ars_dist.experiments.sweep_dir import SweepDir
+from ars_dist.experiments.sweep_grid import Cell, Sweep
+from ars_dist.experiments.sweep_tables import write_tables
+from ars_dist.experiments.trainer import train
+from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import provenance
+from ars_dist.store.run_files import RunDir, atomic_write_bytes, json_text
+
+
+def _baseline_key(config: Config) -> str:
+    """Baselines depend on the scenario and MDP only, not on ARS or the training seed."""
+    d = config.to_dict()
+    return json.dumps({k: d[k] for k in ("scenario", "mdp", "baselines", "eval")}, sort_keys=True)
+
+
+class SweepStopped(Exception):
+    """Raised inside a cell's training when the sweep is interrupted (Ctrl-C)."""
+
+
+def _evaluate(pool: WorkerPool, config: Config, controllers: list[str], seeds: list[int],
+              params: tuple[np.ndarray, np.ndarray, np.ndarray], baselines: dict[str, Any],
+              lock: threading.Lock) -> dict[str, Any]:
+    """ARS with `params` and the baselines (shared by every cell of the same scenario and MDP) on `seeds`."""
+    results = {}
+    if "ars" in controllers:
+        results["ars"] = evaluation.evaluate(pool, ["ars"], seeds, params, config)["ars"]
+    others = [c for c in controllers if c != "ars"]
+    if others:
+        key = _baseline_key(config)
+        with lock:
+            cached = baselines.get(key)
+        if cached is None:
+            cached = evaluation.evaluate(pool, others, seeds, None, config)
+            with lock:
+                baselines[key] = cached
+        results.update(cached)
+    evaluation.improvement(results)
+    return results
+
+
+def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any], lock: threading.Lock,
+             controllers: list[str], stop: threading.Event | None = None, split: str = "test",
+             evaluate_in: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
+    cell_dir = SweepDir(out).cell(cell.cell_id)
+    result_path = cell_dir / "result.json"
+    if result_path.exists():
+        return json.loads(result_path.read_text())  # checked against the cell's config by finished_cells
+    run_path = cell_dir / "run"
+    if run_path.exists():  # an interrupted cell: train it again from scratch (bit-identical anyway)
+        import shutil
+
+        shutil.rmtree(run_path)
+    cell_dir.mkdir(parents=True, exist_ok=True)
+
+    def check(_row: dict[str, Any]) -> None:
+        if stop is not None and stop.is_set():
+            raise SweepStopped(cell.cell_id)
+
+    check({})
+    started = time.perf_counter()
+    run = RunDir.create(run_path, cell.config)
+    state = train(cell.config, pool, run, check)
+    seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
+    mean, std = state.stats.mean_std()
+    params = (state.theta, mean, std)
+    results = _evaluate(pool, cell.config, controllers, seeds, params, baselines, lock)
+    extra = {}
+    if evaluate_in:  # the same policy and seeds in each named setting (e.g. one fixed context each)
+        extra["evaluated_in"] = {
+            label: {"overrides": overrides,
+                    "controllers": _evaluate(pool, cell.config.replace(**overrides), controllers, seeds, params,
+                                             baselines, lock)}
+            for label, overrides in evaluate_in.items()}
+    result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
+              "split": split, "seeds": seeds, "controllers": results, **extra,
+              "learning_curve": run.learning_curve(),
+              # per cell: a sweep resumed at a later commit keeps what made each cell
+              "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                                               {cell.cell_id: cell.config.sha256()})}
+    atomic_write_bytes(result_path, json_text(result, indent=1).encode())
+    return result
+
+
+def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
+    """Every cell (finished ones are read back), `sweep.parallel` trainings at a time on `pool`."""
+    SweepDir(out).finished_cells(sweep)
+    out.mkdir(parents=True, exist_ok=True)
+    baselines: dict[str, Any] = {}
+    lock = threading.Lock()
+    stop = threading.Event()
+    executor = ThreadPoolExecutor(max_workers=sweep.parallel)
+    futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop, sweep.split,
+                               sweep.evaluate_in) for cell in sweep.cells]
+    try:
+        results = [f.result() for f in futures]
+    except BaseException:
+        # Ctrl-C or a failed cell: the other trainings stop after their current iteration; the
+        # finished cells keep their result.json, so a re-run continues from there.
+        stop.set()
+        executor.shutdown(wait=True, cancel_futures=True)
+        raise
+    executor.shutdown()
+    write_tables(sweep, results, out)
+    return results
+
+
+def cell_provenance(results: list[dict[str, Any]]) -> dict[str, dict[str, Any]]:
+    """Each cell's commit, wall time and finish time (None for a cell finished before cells kept theirs)."""
+    out = {}
+    for res in results:
+        prov = res.get("provenance") or {}
+        out[res["cell"]] = {k: prov.get(k) for k in ("commit", "dirty", "wall_s", "finished_utc")}
+    return out
+
+
+def cells_summary(results: list[dict[str, Any]]) -> dict[str, Any]:
+    """What the cells cost in all (their training and evaluation wall, summed) and the commits they ran at:
+    honest for a sweep resumed across invocations, whose own wall_s counts only the last one."""
+    cells = cell_provenance(results)
+    walls = [c["wall_s"] for c in cells.values() if c["wall_s"] is not None]
+    return {"cells_wall_s": round(sum(walls), 1), "cells_with_wall": len(walls),
+            "cell_commits": sorted({c["commit"] for c in cells.values() if c["commit"]})}
+
+
+def write_provenance(sweep: Sweep, results: list[dict[str, Any]], out: Path, wall_s: float) -> None:
+    """provenance.json of the sweep folder: this invocation's, plus what every cell cost and ran at."""
+    doc = provenance.collect(provenance.command_line(), wall_s,
+                             {cell.cell_id: cell.config.sha256() for cell in sweep.cells})
+    doc["note"] = ("wall_s is this invocation's: finished cells read back from an earlier run cost nothing; "
+                   "cells_wall_s sums every cell's own wall time, cells gives each cell's commit and wall time")
+    doc.update(cells_summary(results))
+    doc["cells"] = cell_provenance(results)
+    atomic_write_bytes(out / provenance.FILE, json_text(doc, indent=1).encode())
