@@ -237,13 +237,12 @@ def test_a_cut_episode_never_pays_a_car_for_not_crossing(make_env, reward: str) 
 
 
 def test_a_long_corridor_cut_at_the_horizon_charges_delay_for_every_controller(tmp_path) -> None:
-    from ars_workers.route.env import RouteEnv
 
     far = {"scenario.corridor": {"signals": [{"spacing": 10000, "offset": 0}, {"spacing": 10000, "offset": 0}]},
            "mdp.horizon": 300}
     with pytest.raises(ConfigError, match="free-flow time 1440.9 s; use mdp.cut_delay: remaining"):
         Config().replace(**far)  # the whole route's free-flow time would pay every car for not crossing
-    env = RouteEnv(Config().replace(**far, **{"mdp.cut_delay": "remaining"}), cache_dir=tmp_path)
+    env = PlatoonEnv(Config().replace(**far, **{"mdp.cut_delay": "remaining"}), cache_dir=tmp_path)
     try:
         for mode in ("idm", "glosa"):
             total, info = _episode(env, 200_001, mode=mode)

@@ -159,7 +159,7 @@ def test_shared_preload_replays_a_fresh_preload_bit_for_bit(make_env) -> None:
         env.share_preload = True
         first = run_rollout(env, seed, policy)  # simulates the pre-load and saves it
         replayed = run_rollout(env, seed, policy)  # restores the saved state
-        assert env._saved_preload is not None and env._saved_preload[0] == seed
+        assert env.session.saved_preload is not None and env.session.saved_preload[0] == seed
         for other in (first, replayed):
             assert other.info == fresh.info
             assert other.observations.tobytes() == fresh.observations.tobytes()

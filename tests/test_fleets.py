@@ -19,17 +19,12 @@ COMBUSTION = {"scenario.vehicles.powertrain": "combustion"}
 MIXED = {"scenario.vehicles.powertrain": {"cav": "electric", "hdv": "combustion", "background": "combustion"}}
 
 
-class EmissionLoggedEnv(PlatoonEnv):
+def emission_logged_env(config: Config, emission_file: Path) -> PlatoonEnv:
     """The env with SUMO's own per-step emission output switched on for the platoon's cars."""
-
-    def __init__(self, config: Config, emission_file: Path):
-        self.emission_file = emission_file  # the pre-flight in __init__ already asks for the arguments
-        super().__init__(config)
-
-    def _sumo_args(self, seed: int) -> list[str]:
-        return super()._sumo_args(seed) + [
-            "--emission-output", str(self.emission_file), "--emission-output.precision", "12",
-            "--device.emissions.explicit", ",".join(self.vehicle_ids)]
+    env = PlatoonEnv(config)
+    env.session.extra_args = ["--emission-output", str(emission_file), "--emission-output.precision", "12",
+                              "--device.emissions.explicit", ",".join(env.vehicle_ids)]
+    return env
 
 
 def _episode(env: PlatoonEnv, seed: int, mode: str = "idm") -> tuple[float, dict]:
@@ -43,14 +38,15 @@ def _episode(env: PlatoonEnv, seed: int, mode: str = "idm") -> tuple[float, dict
 
 def test_combustion_fuel_and_co2_equal_sumos_emission_output(tmp_path: Path) -> None:
     config = Config().replace(**COMBUSTION)
-    env = EmissionLoggedEnv(config, tmp_path / "emissions.xml")
+    emission_file = tmp_path / "emissions.xml"
+    env = emission_logged_env(config, emission_file)
     env.share_preload = False
     try:
         _total, info = _episode(env, 7)
     finally:
         env.close()  # SUMO writes the output out on close
     steps: dict[str, list[tuple[float, float, float]]] = {}
-    for step in ET.parse(env.emission_file).getroot():
+    for step in ET.parse(emission_file).getroot():
         for veh in step:
             steps.setdefault(veh.get("id"), []).append(
                 (float(step.get("time")), float(veh.get("fuel")), float(veh.get("CO2"))))

@@ -14,10 +14,9 @@ import pytest
 import yaml
 
 from ars_dist.config import Config, ConfigError, load
-from ars_workers.platoon.env import EGO_ID
+from ars_workers.platoon.env import EGO_ID, PlatoonEnv
 from ars_workers.platoon.sumo_home import binary
 from ars_workers.route import signal_plan
-from ars_workers.route.env import RouteEnv
 from ars_workers.route.network import RouteError, plan_route, read_network
 from tests.helpers import CONFIGS, run_cli
 
@@ -56,21 +55,21 @@ def test_link_schedule_merges_phases_and_gives_the_next_green() -> None:
 
 def test_corridor_episode_state_delay_and_energy(tmp_path: Path) -> None:
     config = Config().replace(**{f"scenario.{k}": v for k, v in CORRIDOR.items()})
-    env = RouteEnv(config, cache_dir=tmp_path)
+    env = PlatoonEnv(config, cache_dir=tmp_path)
     try:
-        assert [s.tls for s in env.plan.signals] == ["J1", "J2", "J3"]
+        assert [s.tls for s in env.track.plan.signals] == ["J1", "J2", "J3"]
         at = env.layout
         assert env.obs_dim == 2 + 2 * 3 + 4 + 3 + 1
         sim = env.simulation
         env.reset(200_000, ego_mode="idm")
         done, crossings, time_loss = False, [], 0.0
         while not done:
-            before = env._across(EGO_ID)
+            before = env.track.across(EGO_ID)
             if env._current().vehicles[0].active:
                 time_loss = sim.vehicle.getTimeLoss(EGO_ID)
             obs, _r, done, info = env.step(0.0)
-            if env._across(EGO_ID) != before:
-                crossings.append((env._across(EGO_ID), obs.copy()))
+            if env.track.across(EGO_ID) != before:
+                crossings.append((env.track.across(EGO_ID), obs.copy()))
         # right after crossing signal j the state is about signal j + 1: its distance is a whole segment
         # (314.4 m with the junction) less what was driven past the line in that decision step
         (one, after_1), (two, after_2), (three, after_3) = crossings

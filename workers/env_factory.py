@@ -60,15 +60,11 @@ def action_dim(env: Any) -> int:
 
 
 def platoon_env(config: Any) -> Env:
-    """The platoon env for the config's scenario: the paper's intersection, or a route through several
-    signals (a corridor or the user's network)."""
-    if config.scenario.kind == "intersection":
-        from ars_workers.platoon.env import PlatoonEnv
+    """The platoon env on the config's track: the paper's intersection, or a route through several signals
+    (a corridor or the user's network)."""
+    from ars_workers.platoon.env import PlatoonEnv
 
-        return PlatoonEnv(config)
-    from ars_workers.route.env import RouteEnv
-
-    return RouteEnv(config)
+    return PlatoonEnv(config)
 
 
 def resolve(spec: str) -> EnvFactory:

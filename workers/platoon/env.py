@@ -1,18 +1,15 @@
-"""PlatoonEnv: the paper's MDP (Section III) on one private libsumo simulation.
+"""PlatoonEnv: the paper's MDP (Section III) on one private libsumo simulation and one track.
 
-The ego CAV leads n IDM cars through the fixed-time intersection. `reset(seed)` pre-loads background
-traffic for t_p ~ U(preload) s, then inserts the platoon; `step(ã)` holds the policy's acceleration
-for one decision interval, applying a = min(ã, a_IDM) every SUMO step (eq. 12–13).
+The ego CAV leads n IDM cars through fixed-time signals: the paper's intersection, a corridor or a user's
+network, each a track (`platoon.track`), which says where a car is along its trip, which signal is next,
+the demand and what GLOSA aims at. `reset(seed)` pre-loads background traffic for t_p ~ U(preload) s,
+then inserts the platoon; `step(ã)` holds the policy's acceleration for one decision interval, applying
+a = min(ã, a_IDM) every SUMO step (eq. 12–13). Energy, delay, the rewards and the faults are the env's.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
-import os
-import shutil
-import tempfile
-import weakref
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -20,13 +17,13 @@ from typing import Any
 import numpy as np
 
 from ars_dist.config import Config
-from ars_workers.platoon import accounting, contexts, demand, glosa
+from ars_workers.platoon import accounting, contexts, demand
 from ars_workers.platoon import scenario as scenario_mod
+from ars_workers.platoon import track as track_mod
 from ars_workers.platoon.accounting import VehicleLedger
 from ars_workers.platoon.ego_control import ego_acceleration
 from ars_workers.platoon.idm import idm_acceleration
-from ars_workers.platoon.observation import ObservationLayout
-from ars_workers.platoon.sumo_home import binary, ensure_sumo_home
+from ars_workers.platoon.simulation import Simulation
 
 EGO_ID = "cav"
 # Warm slot w of `workers.prewarmed_states` takes its pre-load from this seed + w; only training
@@ -37,29 +34,6 @@ PREWARM_SEED_BASE = 50_000
 EGO_MODES = ("policy", "idm", "glosa", "sumo_idm")
 # Observation fill values for a platoon HDV (eq. 5): before it departs it reports (0, 0); after it has
 # crossed the stop line it reports (L, V_max), i.e. "at the line, at free speed".
-
-
-# Which env's episode this process's one libsumo simulation holds. Another env's reset reloads it, and an
-# episode stepped after that would run on the other env's state without any error from SUMO.
-_libsumo_holder: list[int] = [0]
-_env_tokens = itertools.count(1)
-
-
-def _private_workdir() -> Path:
-    """A scratch folder (saved pre-load states, SUMO's error log) for this env, under a shared parent
-    that is swept of the folders of processes that no longer exist (actors killed without cleanup)."""
-    parent = Path(tempfile.gettempdir()) / "ars-dist-sumo"
-    parent.mkdir(exist_ok=True)
-    for old in parent.iterdir():
-        pid = old.name.split("-", 1)[0]
-        if pid.isdigit() and int(pid) != os.getpid():
-            try:
-                os.kill(int(pid), 0)
-            except ProcessLookupError:
-                shutil.rmtree(old, ignore_errors=True)
-            except PermissionError:
-                pass
-    return Path(tempfile.mkdtemp(prefix=f"{os.getpid()}-", dir=parent))
 
 
 def depart_speed_arg(depart_speed: str | float) -> str:
@@ -99,21 +73,14 @@ class _Episode:
 
 
 class PlatoonEnv:
-    """One libsumo simulation of the 1+n platoon; one instance per process (libsumo's limit)."""
+    """One SUMO simulation of the 1+n platoon on one track; one instance per process (libsumo's limit)."""
 
     ego_modes = EGO_MODES  # DrivesBaselines: the rule-based controllers drive the ego at reset
 
     def __init__(self, config: Config, *, cache_dir: Path | None = None, record_steps: bool = False):
-        ensure_sumo_home()
+        self.session = Simulation(config)
+        self._sim = self.session.sim
         self.backend = config.workers.backend
-        if self.backend == "libsumo":
-            import libsumo  # imported only in the process that owns the simulation
-
-            self._sim = libsumo
-        else:
-            import traci  # same API over a socket to a sumo (or sumo-gui) subprocess
-
-            self._sim = traci
         self.config = config
         sc = config.scenario
         self.dt = sc.step_length
@@ -124,25 +91,18 @@ class PlatoonEnv:
         self.group_size = max(len(g) for g in self._groups)
         self._scenario = sc  # the episode's scenario: the config's, or its drawn context (contexts.apply)
         self._context: dict[str, Any] = {}
-        self._setup_scenario(cache_dir)
+        self.track = track_mod.build(config, self._sim, self.group_size, cache_dir)
+        self.layout = self.track.layout
+        self.lane_length = self.track.trip_length  # the distance the platoon's trip is accounted over
         self.observation_names = self.layout.names()
         self.obs_dim = self.layout.dim
         self.record_steps = record_steps
         self.record_decisions = False  # one record per decision step, for the MCAP rollout logs
-        self._workdir = _private_workdir()
-        self._cleanup = weakref.finalize(self, shutil.rmtree, self._workdir, True)
-        self._error_log = self._workdir / "sumo-errors.log"
-        self._started = False
-        self._token = next(_env_tokens)
-        self.share_preload = True
-        # (pre-load seed, t_p, the context's values) → saved state
-        self._saved_states: dict[tuple[Any, ...], Path] = {}
-        self._saved_preload: tuple[Any, ...] | None = None  # the last one saved
         self._ep: _Episode | None = None
         self._crossed: set[str] = set()  # CAVs past their (last) stop line: the policy no longer drives them
         self._arrived: set[str] = set()  # CAVs SUMO has taken out of the network
         # A broken file can crash libsumo (and with it this process); SUMO's own binary tries it first.
-        scenario_mod.preflight(self.files, self._sumo_args(0))
+        scenario_mod.preflight(self.files, self.session.args(self.files, 0))
         self._fuel_wh_per_g = sc.vehicles.fuel_wh_per_g()
         self._grid_co2_g_per_wh = sc.vehicles.grid_co2_g_per_kwh / 1000.0
         self._idm = dict(
@@ -160,100 +120,42 @@ class PlatoonEnv:
                         for j, c in enumerate(self.cav_index)]
 
     # ------------------------------------------------------------------ lifecycle
-    def _setup_scenario(self, cache_dir: Path | None) -> None:
-        """The scenario's files and the facts read from them: the paper's intersection (a route env
-        builds its own)."""
-        self._cache_dir = cache_dir
-        self._files_by_green: dict[float, scenario_mod.ScenarioFiles] = {}
-        self.files = scenario_mod.build(contexts.apply(self.config.scenario, {}), cache_dir)
-        self.lane_length = self.files.approach_length  # the distance the platoon's trip is accounted over
-        self.layout = ObservationLayout(self.group_size)
-        self._ego_link = self.files.ego_link_indices[0]
-
-    def _sumo_args(self, seed: int) -> list[str]:
-        return self.files.sumo_args() + [
-            "--step-length", repr(self.dt),
-            "--seed", str(seed % 2**31),
-            "--time-to-teleport", "-1",  # jams behind a slow policy must not teleport cars away
-            "--no-step-log", "true",
-            "--no-warnings", "true",
-            "--xml-validation", "never",
-            "--error-log", str(self._error_log),
-            "--precision", "8",  # only affects printed values, e.g. the battery device's parameters
-            "--save-state.precision", "17",  # saved pre-load states replay bit for bit
-            "--save-state.rng", "true",
-        ]
+    @property
+    def files(self) -> Any:
+        """The scenario files SUMO loads this episode (the track's)."""
+        return self.track.files
 
     @property
     def simulation(self) -> Any:
         """The libsumo (or TraCI) module this env drives, for code that reads SUMO directly (benchmarks)."""
         return self._sim
 
+    @property
+    def share_preload(self) -> bool:
+        """Whether episodes with the same pre-load restore its saved state (see Simulation.preload)."""
+        return self.session.share_preload
+
+    @share_preload.setter
+    def share_preload(self, value: bool) -> None:
+        self.session.share_preload = value
+
     def load_simulation(self, seed: int) -> None:
         """(Re)load the scenario in this process's simulation, seeded: the first step of every episode."""
-        args = self._sumo_args(seed)
-        try:
-            # libsumo holds one simulation per process: reuse it if another env in this process started it
-            if self.backend == "libsumo":
-                _libsumo_holder[0] = self._token
-            if self._started or (self.backend == "libsumo" and self._sim.simulation.isLoaded()):
-                self._sim.load(args)
-            elif self.backend == "libsumo":
-                self._sim.start(["sumo"] + args)
-                self._started = True
-            else:
-                gui = self.config.workers.gui
-                self._sim.start([str(binary("sumo-gui" if gui else "sumo"))] + args + (["--start"] if gui else []),
-                                label=f"ars-dist-{os.getpid()}-{id(self)}")
-                self._started = True
-        except Exception as err:  # libsumo raises its own TraCIException / FatalTraCIError
-            said = scenario_mod.first_error(self._error_log.read_text()) if self._error_log.exists() else ""
-            raise scenario_mod.ScenarioError(
-                f"SUMO failed to start on {self.files.directory}: {said or err}"
-            ) from None
+        self.session.load(self.track.files, seed)
 
     def add_background(self, a: demand.Arrival) -> None:
         """Insert one background arrival, as every episode does (also used by the raw-SUMO benchmark)."""
-        self._sim.vehicle.add(a.vid, a.route, typeID="bg", depart=repr(a.depart), departLane="first",
-                              departPos="base", departSpeed="max")
-
-    def _preload(self, seed: int, key: tuple[Any, ...], preload: float, arrivals: list[demand.Arrival]) -> None:
-        """Background traffic up to t_p. A later episode with the same pre-load (the − rollout of a
-        pair; any episode of the same warm slot) restores the state saved by the first instead of
-        simulating it again: bit-identical, because the state keeps 17 digits and it is loaded into a
-        freshly loaded simulation."""
-        sim = self._sim
-        self.load_simulation(seed)
-        saved = self._saved_states.get(key)
-        if self.share_preload and saved is not None:
-            sim.simulation.loadState(str(saved))
-            return
-        for a in arrivals:
-            self.add_background(a)
-        if preload > 0:  # simulationStep(0) would still make one step
-            sim.simulationStep(preload)
-        if self.share_preload:
-            keep = max(1, self.config.workers.prewarmed_states)
-            if len(self._saved_states) >= keep:  # the oldest state file is reused
-                path = self._saved_states.pop(next(iter(self._saved_states)))
-            else:
-                path = self._workdir / f"preload-state-{len(self._saved_states)}.xml"
-            sim.simulation.saveState(str(path))
-            self._saved_states[key] = path
-            self._saved_preload = key
+        self.track.add_background(a)
 
     def close(self) -> None:
-        if self._started:
-            self._sim.close()
-            self._started = False
-        self._cleanup()
+        self.session.close()
 
     # ------------------------------------------------------------------ episode
     def reset(self, seed: int, ego_mode: str = "policy") -> np.ndarray:
         """Start an episode: pre-load, insert the platoon, return the first observation."""
         if ego_mode not in EGO_MODES:
             raise ValueError(f"ego_mode must be one of {EGO_MODES}, got {ego_mode!r}")
-        sim = self._sim
+        sim, track = self._sim, self.track
         self._enter_context(seed)
         sc = self._scenario
         # warm pre-load slots are for training episodes only: evaluation never reuses a training pre-load
@@ -262,32 +164,20 @@ class PlatoonEnv:
         preload_rng, preload_demand_rng = demand.episode_rngs(preload_seed)
         preload = demand.preload_time(preload_rng, sc)
         until = preload + self.config.mdp.horizon
-        arrivals = self._background(preload_demand_rng, until)
+        arrivals = track.background(preload_demand_rng, until, "bg")
         if warm:  # the pre-load is slot (seed mod P)'s; what arrives after t_p is still this seed's own
-            later = self._background(demand.episode_rngs(seed)[1], until, prefix="bgx")
+            later = track.background(demand.episode_rngs(seed)[1], until, "bgx")
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
-        self._preload(seed, (preload_seed, preload, *self._context.values()), preload,
-                      [a for a in arrivals if a.depart <= preload])
+        self.session.preload(track.files, seed, (preload_seed, preload, *self._context.values()), preload,
+                             [a for a in arrivals if a.depart <= preload], track.add_background)
         t0 = sim.simulation.getTime()  # a car added now for this time is inserted by the next step, on time
-        # ego-approach arrivals due while the platoon enters queue behind it (platoon integrity)
-        arrivals = self._hold_back(arrivals, t0, t0 + (self.n + 1) * sc.platoon.headway)
+        # arrivals at the platoon's entry due while it enters queue behind it (platoon integrity)
+        arrivals = track.hold_back(arrivals, t0, t0 + (self.n + 1) * sc.platoon.headway)
         for a in arrivals:
             if a.depart > preload:
-                self.add_background(a)
-        route = self._platoon_route()
-        depart_speed = depart_speed_arg(sc.platoon.depart_speed)
-        vehicles = []
-        for i, vid in enumerate(self.vehicle_ids):
-            depart = t0 + i * sc.platoon.headway
-            vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i in self.cav_index else "hdv"
-            sim.vehicle.add(
-                vid, route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
-                departSpeed=depart_speed,
-            )
-            ledger = VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype))
-            if ledger.powertrain == "combustion":
-                ledger.idle_fuel_g_per_s, ledger.idle_co2_g_per_s = scenario_mod.idle_emission(sc, vtype)
-            vehicles.append(ledger)
+                track.add_background(a)
+        vehicles = [self._insert(i, vid, t0 + i * sc.platoon.headway, ego_mode)
+                    for i, vid in enumerate(self.vehicle_ids)]
         self._ep = _Episode(
             seed=seed, preload_s=preload, ego_mode=ego_mode, vehicles=vehicles,
             cap_time=t0 + self.config.mdp.horizon, records=[] if self.record_steps else None,
@@ -298,22 +188,27 @@ class PlatoonEnv:
             self._sim_step([math.inf] * len(self.cav_ids))
         return self._observe()
 
+    def _insert(self, i: int, vid: str, depart: float, ego_mode: str) -> VehicleLedger:
+        """Add platoon car `i` to SUMO for `depart`, and open its ledger."""
+        sc = self._scenario
+        vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i in self.cav_index else "hdv"
+        self._sim.vehicle.add(
+            vid, self.track.platoon_route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
+            departSpeed=depart_speed_arg(sc.platoon.depart_speed),
+        )
+        ledger = VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype))
+        if ledger.powertrain == "combustion":
+            ledger.idle_fuel_g_per_s, ledger.idle_co2_g_per_s = scenario_mod.idle_emission(sc, vtype)
+        return ledger
+
     def _enter_context(self, seed: int) -> None:
-        """Draw episode `seed`'s context (scenario.contexts) and set the platoon and signal files to it."""
+        """Draw episode `seed`'s context (scenario.contexts): the platoon here, the signal files in the track."""
         base = self.config.scenario
         self._context = contexts.draw(seed, base)
-        if not self._context:
-            return
-        self._scenario = contexts.apply(base, self._context)
-        self._set_members(self._scenario.platoon.members())
-        green = self._context.get("green")
-        if green is not None:
-            files = self._files_by_green.get(green)
-            if files is None:  # the net is the same; its signal program differs: built and checked once
-                files = scenario_mod.build(contexts.apply(base, {"green": green}), self._cache_dir)
-                scenario_mod.preflight(files, files.sumo_args())
-                self._files_by_green[green] = files
-            self.files = files
+        if self._context:
+            self._scenario = contexts.apply(base, self._context)
+            self._set_members(self._scenario.platoon.members())
+        self.track.start_episode(self._scenario, self._context)
 
     @property
     def _ego_crossed(self) -> bool:
@@ -322,17 +217,6 @@ class PlatoonEnv:
     @property
     def _ego_arrived(self) -> bool:
         return EGO_ID in self._arrived
-
-    def _background(self, rng: np.random.Generator, until: float, prefix: str = "bg") -> list[demand.Arrival]:
-        """The episode's background arrivals up to `until`."""
-        return demand.background(rng, self._scenario, until=until, prefix=prefix)
-
-    def _hold_back(self, arrivals: list[demand.Arrival], start: float, end: float) -> list[demand.Arrival]:
-        """Arrivals on the platoon's entry edge while it enters queue behind it (see demand.hold_back)."""
-        return demand.hold_back(arrivals, scenario_mod.EGO_APPROACH, start, end, self.dt)
-
-    def _platoon_route(self) -> str:
-        return f"r_{scenario_mod.EGO_APPROACH}_{scenario_mod.EGO_EXIT}"
 
     def _current(self) -> _Episode:
         """The episode reset() started (the simulation-side helpers run only inside one)."""
@@ -346,9 +230,34 @@ class PlatoonEnv:
         ep = self._ep
         if ep is None or ep.ended_by:
             raise RuntimeError("step() called before reset() or after the episode ended")
-        if self.backend == "libsumo" and _libsumo_holder[0] != self._token:
+        if not self.session.holds_this():
             raise RuntimeError("another env in this process reloaded the libsumo simulation during this episode: "
                                "one episode at a time per process (a second env can use workers.backend: traci)")
+        a_tildes = self._a_tildes(ep, action)
+        for _ in range(self.substeps):
+            self._sim_step(a_tildes)
+            if ep.ended_by:
+                break
+        ep.decisions += 1
+        done = bool(ep.ended_by)
+        mdp = self.config.mdp
+        reward = accounting.decision_reward(mdp, ep.vehicles, self.vmax)  # the reward: see accounting
+        info: dict[str, Any] = {}
+        if done:
+            episodic, info = self._episode_info()
+            reward = accounting.final_reward(mdp, ep.vehicles, reward, episodic, self.lane_length, self.vmax)
+        ep.reward_sum += reward
+        obs = self._observe()
+        if ep.decision_records is not None:
+            ep.decision_records.append(self._decision_record(obs, a_tildes[0], reward))
+        if done:
+            info["return"] = ep.reward_sum
+            if ep.decision_records is not None:
+                info["decision_records"] = ep.decision_records
+        return obs, reward, done, info
+
+    def _a_tildes(self, ep: _Episode, action: Any) -> list[float]:
+        """Each CAV's ã this decision: the policy's (plus GLOSA's for a residual policy), or the baseline's."""
         mdp = self.config.mdp
         actions = [action] if len(self.cav_ids) == 1 and np.ndim(action) == 0 else list(np.ravel(action))
         if len(actions) != len(self.cav_ids):
@@ -358,75 +267,51 @@ class PlatoonEnv:
             if ep.ego_mode == "idm":
                 act = math.inf  # the null action: the ego is the Python IDM of eq. 1–2
             elif ep.ego_mode == "glosa":
-                act = self._glosa_action(vid)
+                act = self._glosa_action(self._vehicle(vid))
             elif ep.ego_mode == "policy" and mdp.base_controller == "glosa":
-                act = self._glosa_action(vid) + act  # residual policy: θ = 0 is GLOSA
+                act = self._glosa_action(self._vehicle(vid)) + act  # residual policy: θ = 0 is GLOSA
             a_tildes.append(float(np.clip(act, mdp.a_min, mdp.a_max)) if not math.isnan(act) else mdp.a_min)
-        a_tilde = a_tildes[0]
-        for _ in range(self.substeps):
-            self._sim_step(a_tildes)
-            if ep.ended_by:
-                break
-        ep.decisions += 1
-        done = bool(ep.ended_by)
-        reward = accounting.decision_reward(mdp, ep.vehicles, self.vmax)  # the reward: see accounting
-        info: dict[str, Any] = {}
-        if done:
-            episodic, info = self._episode_info()
-            reward = accounting.final_reward(mdp, ep.vehicles, reward, episodic, self.lane_length, self.vmax)
-        ep.reward_sum += reward
-        obs = self._observe()
-        if ep.decision_records is not None:
-            ep.decision_records.append(self._decision_record(obs, a_tilde, reward))
-        if done:
-            info["return"] = ep.reward_sum
-            if ep.decision_records is not None:
-                info["decision_records"] = ep.decision_records
-        return obs, reward, done, info
+        return a_tildes
 
     def _vehicle(self, vid: str) -> VehicleLedger:
         return self._current().vehicles[self.vehicle_ids.index(vid)]
 
-    def _glosa_action(self, vid: str = EGO_ID) -> float:
-        """IDM acceleration of CAV `vid` towards the GLOSA advisory speed (held for the decision interval)."""
-        sim = self._sim
-        if vid in self._crossed or not self._vehicle(vid).active:
+    def _glosa_action(self, veh: VehicleLedger) -> float:
+        """IDM acceleration of CAV `veh` towards the track's GLOSA advisory speed (held for the decision
+        interval); +∞ (IDM alone) with no signal ahead."""
+        v_adv = self.track.glosa_speed(veh)
+        if v_adv is None:
             return math.inf
-        sig = self._scenario.signal
-        d = self.lane_length - sim.vehicle.getLanePosition(vid)
-        until = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - sim.simulation.getTime()
-        v_adv = glosa.advisory_speed(
-            d, sim.trafficlight.getPhase(scenario_mod.TLS_ID), until, [sig.green, sig.yellow] * 4, 0,
-            self.vmax, self.config.baselines.glosa_min_speed,
-        )
-        return idm_acceleration(sim.vehicle.getSpeed(vid), v_adv, None, 0.0, **self._idm)
+        return idm_acceleration(self._sim.vehicle.getSpeed(veh.vid), v_adv, None, 0.0, **self._idm)
 
     def _decision_record(self, obs: np.ndarray, a_tilde: float, reward: float) -> dict[str, Any]:
         """What the MCAP step channel carries, taken from the observation just made (the lead's, when
-        several CAVs each observe their own part of the platoon)."""
+        several CAVs each observe their own part of the platoon); the track adds its part."""
         ep = self._current()
         ego = ep.vehicles[0]
         applied = self._sim.vehicle.getAcceleration(EGO_ID) if ego.active and not self._ego_arrived else 0.0
         at = self.layout
+        lead = obs[0] if obs.ndim == 2 else obs
         if obs.ndim == 2:
             vehicles = [{"id": veh.vid, "position": pos, "speed": speed, "energy_wh": veh.energy_wh}
                         for veh, (pos, speed) in zip(ep.vehicles, self._lane_states(), strict=True)]
-            obs = obs[0]
         else:
-            vehicles = [{"id": ego.vid, "position": self.lane_length - obs[at.ego_distance],
-                         "speed": obs[at.ego_speed], "energy_wh": ego.energy_wh}]
+            vehicles = [{"id": ego.vid, "position": self.lane_length - lead[at.ego_distance],
+                         "speed": lead[at.ego_speed], "energy_wh": ego.energy_wh}]
             for i, veh in enumerate(ep.vehicles[1:], start=1):
-                vehicles.append({"id": veh.vid, "position": obs[at.hdv_position(i)], "speed": obs[at.hdv_speed(i)],
-                                 "energy_wh": veh.energy_wh})
-        return {
-            "sim_time": self._sim.simulation.getTime(), "ego_distance": obs[at.ego_distance],
-            "ego_speed": obs[at.ego_speed],
+                vehicles.append({"id": veh.vid, "position": lead[at.hdv_position(i)],
+                                 "speed": lead[at.hdv_speed(i)], "energy_wh": veh.energy_wh})
+        record = {
+            "sim_time": self._sim.simulation.getTime(), "ego_distance": lead[at.ego_distance],
+            "ego_speed": lead[at.ego_speed],
             "ego_accel": applied, "policy_accel": a_tilde, "accel_commanded": ep.last_accel_cmd,
             "accel_applied": applied,
-            "vehicles": vehicles, "signal_phase": int(np.argmax(obs[at.signal_phase])),
-            "signal_remaining": obs[at.signal_remaining],
+            "vehicles": vehicles, "signal_phase": int(np.argmax(lead[at.signal_phase])),
+            "signal_remaining": lead[at.signal_remaining],
             "reward": reward,
         }
+        self.track.decorate_record(record, obs, ep.vehicles, self._arrived)
+        return record
 
     def _lane_states(self) -> list[tuple[float, float]]:
         """(lane position, speed) of every platoon car, as the paper's state fills them (for records)."""
@@ -441,21 +326,6 @@ class PlatoonEnv:
         return out
 
     # ------------------------------------------------------------------ one SUMO step
-    def _ego_link_state(self) -> str:
-        return self._link_state(EGO_ID)
-
-    def _link_state(self, vid: str) -> str:
-        """The state of CAV `vid`'s link at its next signal (the paper's: every platoon car drives W → E)."""
-        return self._sim.trafficlight.getRedYellowGreenState(scenario_mod.TLS_ID)[self._ego_link]
-
-    def _to_line(self, vid: str) -> float | None:
-        """CAV `vid`'s distance to its (next) stop line; None once it has crossed (the policy no longer acts)."""
-        return None if vid in self._crossed else self.lane_length - self._sim.vehicle.getLanePosition(vid)
-
-    def _free_speed(self, vid: str) -> float:
-        """A CAV's free speed (its IDM's desired speed and the cap of its speed command)."""
-        return self.vmax
-
     def _command_ego(self, a_tilde: float, link_state: str, vid: str = EGO_ID) -> dict[str, float] | None:
         """Apply a = min(ã, a_IDM) (`ego_control`) to CAV `vid` as a speed command; returns the step record."""
         sim = self._sim
@@ -468,8 +338,8 @@ class PlatoonEnv:
         leader = sim.vehicle.getLeader(vid, mdp.chi.x)
         gap = None if not leader or not leader[0] else leader[1] + self.config.scenario.idm.min_gap
         dv = v - (sim.vehicle.getSpeed(leader[0]) if leader and leader[0] else 0.0)
-        d = self._to_line(vid)
-        vmax = self._free_speed(vid)
+        d = self.track.to_line(self._vehicle(vid))
+        vmax = self.track.free_speed(vid)
         a_idm, a = ego_acceleration(a_tilde, v, vmax, gap, dv, d, link_state, mdp, self._idm)
         v_cmd = min(max(v + a * self.dt, 0.0), vmax)
         sim.vehicle.setSpeed(vid, v_cmd)
@@ -485,12 +355,12 @@ class PlatoonEnv:
         """One SUMO step with each CAV's ã (platoon order)."""
         sim = self._sim
         ep = self._current()
-        link_state = self._ego_link_state()
+        link_state = self.track.link_state(ep.vehicles[0])
         record = None
         for index, vid, a_tilde in zip(self.cav_index, self.cav_ids, a_tildes, strict=True):
             cav = ep.vehicles[index]
             if ep.ego_mode != "sumo_idm" and cav.depart is not None and vid not in self._arrived:
-                commanded = self._command_ego(a_tilde, link_state if index == 0 else self._link_state(vid), vid)
+                commanded = self._command_ego(a_tilde, link_state if index == 0 else self.track.link_state(cav), vid)
                 record = commanded if index == 0 else record
         sim.simulationStep()
         ep.sumo_steps += 1
@@ -508,7 +378,7 @@ class PlatoonEnv:
                 if veh.vid == vid:
                     veh.depart = sim.vehicle.getDeparture(vid)
                     # distance counts from the lane start (its front is inserted `length` in): Σ Δx = L
-                    veh.last_pos = self._start_distance(vid)
+                    veh.last_pos = self.track.start_distance(vid)
                     veh.step_distance += veh.last_pos
                     if veh.powertrain != "electric":  # SUMO's emission output counts the insertion step
                         self._meter(veh)
@@ -549,7 +419,7 @@ class PlatoonEnv:
             if sim.vehicle.getAcceleration(veh.vid) < -decel_limit - 1e-6:
                 ep.emergency_brakes += 1
             veh.count_stop(sim.vehicle.getSpeed(veh.vid), self.dt)
-            if self._advance(veh, now):
+            if self.track.advance(veh, now):
                 veh.cross = now
                 veh.cross_signal = link_state
                 veh.odometer_at_cross = sim.vehicle.getDistance(veh.vid)
@@ -568,23 +438,6 @@ class PlatoonEnv:
         else:
             fuel = sim.vehicle.getFuelConsumption(veh.vid) * dt / 1000.0
             veh.meter(fuel * self._fuel_wh_per_g, fuel, sim.vehicle.getCO2Emission(veh.vid) * dt / 1000.0)
-
-    def _advance(self, veh: VehicleLedger, now: float) -> bool:
-        """Credit the distance `veh` drove this step; True when it has just crossed the stop line (the
-        last one of its trip)."""
-        sim = self._sim
-        if sim.vehicle.getRoadID(veh.vid) == self.files.approach_edge:
-            pos = sim.vehicle.getLanePosition(veh.vid)
-            veh.step_distance += pos - veh.last_pos
-            veh.last_pos = pos
-            return False
-        veh.step_distance += self.lane_length - veh.last_pos
-        veh.last_pos = self.lane_length
-        return True
-
-    def _start_distance(self, vid: str) -> float:
-        """Where a just-inserted car's front is along its trip (it is inserted `length` in)."""
-        return float(self._sim.vehicle.getLanePosition(vid))
 
     def _close_window(self, veh: VehicleLedger) -> None:
         """End of the energy window: read SUMO's battery device there (the accounting check of an
@@ -618,28 +471,20 @@ class PlatoonEnv:
         return rows[0] if len(rows) == 1 else np.stack(rows)
 
     def _observe_cav(self, index: int, group: list[int]) -> np.ndarray:
-        sim = self._sim
-        ep = self._current()
-        at = self.layout
+        sim, at, ep = self._sim, self.layout, self._current()
         obs = np.zeros(at.dim)
         cav = ep.vehicles[index]
-        ego_on = cav.active
-        if ego_on:
-            obs[at.ego_distance] = self.lane_length - sim.vehicle.getLanePosition(cav.vid)
+        if cav.active:
+            d = self.track.to_line(cav)
+            obs[at.ego_distance] = 0.0 if d is None else d
             obs[at.ego_speed] = sim.vehicle.getSpeed(cav.vid)
         elif cav.cross is not None:
             obs[at.ego_distance], obs[at.ego_speed] = 0.0, self.vmax
-        for i in range(1, self.group_size + 1):
-            veh = ep.vehicles[group[i - 1]] if i <= len(group) else None
-            if veh is None or veh.cross is not None:  # an empty slot reads as a car already across
-                obs[at.hdv_position(i)], obs[at.hdv_speed(i)] = self.lane_length, self.vmax
-            elif veh.active:
-                obs[at.hdv_position(i)] = sim.vehicle.getLanePosition(veh.vid)
-                obs[at.hdv_speed(i)] = sim.vehicle.getSpeed(veh.vid)
-        self._fill_leader(obs, cav.vid, ego_on)
-        now = sim.simulation.getTime()
-        obs[at.signal_remaining] = sim.trafficlight.getNextSwitch(scenario_mod.TLS_ID) - now
-        obs[at.signal_phase.start + sim.trafficlight.getPhase(scenario_mod.TLS_ID)] = 1.0
+        slots = [ep.vehicles[g] for g in group] + [None] * (self.group_size - len(group))
+        for i, (position, speed) in enumerate(self.track.hdv_slots(cav, slots), start=1):
+            obs[at.hdv_position(i)], obs[at.hdv_speed(i)] = position, speed
+        self._fill_leader(obs, cav.vid, cav.active)
+        self.track.fill_signal(obs, cav)
         return obs
 
     def _fill_leader(self, obs: np.ndarray, vid: str, on_road: bool) -> None:
@@ -685,4 +530,5 @@ class PlatoonEnv:
             info["context"] = dict(self._context)
         if ep.records is not None:
             info["records"] = ep.records
+        self.track.add_episode_info(info, ep.vehicles)
         return reward, info
