@@ -11,39 +11,36 @@ import json
 import logging
 import signal
 import sys
-import time
 from pathlib import Path
 from typing import Any, NoReturn
 
 from ars_dist import config as config_mod
 from ars_dist.errors import BadInput
 from ars_dist.pool import ray_session
+from ars_dist.pool.worker_pool import start_pool
 from ars_dist.store import provenance, run_files, run_lock, snapshots
-from ars_dist.store.out_paths import writable_file, writable_folder
+from ars_dist.store.out_paths import writable_file
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 EXIT_INTERRUPTED, EXIT_TERMINATED = 130, 143
-TRUST_HELP = "import the workers.env a run folder names even if it is not built in (only for folders you trust)"
-DRY_RUN_HELP = "check every input (config, paths, address) and print what would run; start and write nothing"
-
-
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:  # one line, exit 2, like every other bad input
         raise BadInput(f"{self.prog}: {message}")
 
 
+COMMON_FLAGS: dict[str, dict[str, Any]] = {  # the flags several commands share, with one help text each
+    "set": dict(dest="overrides", action="append", default=[], metavar="KEY=VALUE"),
+    "workers": dict(type=int, help="rollout workers (default workers.count)"),
+    "address": dict(help="connect to this Ray cluster instead of starting a local one"),
+    "trust": dict(action="store_true", help="import the workers.env a run folder names even if it is not built in "
+                                            "(only for folders you trust)"),
+    "dry-run": dict(action="store_true", help="check every input (config, paths, address) and print what would "
+                                              "run; start and write nothing")}
+
+
 def _common(p: argparse.ArgumentParser, *flags: str) -> None:
-    """The flags several commands share, with one help text each."""
-    if "set" in flags:
-        p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
-    if "workers" in flags:
-        p.add_argument("--workers", type=int, help="rollout workers (default workers.count)")
-    if "address" in flags:
-        p.add_argument("--address", help="connect to this Ray cluster instead of starting a local one")
-    if "trust" in flags:
-        p.add_argument("--trust", action="store_true", help=TRUST_HELP)
-    if "dry-run" in flags:
-        p.add_argument("--dry-run", action="store_true", help=DRY_RUN_HELP)
+    for flag in flags:
+        p.add_argument(f"--{flag}", **COMMON_FLAGS[flag])
 
 
 def _train_args(sub: Any) -> None:
@@ -97,15 +94,13 @@ def _report_args(sub: Any) -> None:
     rp.add_argument("target", type=Path, metavar="RUN_DIR|SWEEP_DIR")
     rp.add_argument("--episodes", type=int, default=5, help="evaluation episodes when the run has no eval.json")
     rp.add_argument("--workers", type=int, default=2)
-    rp.add_argument("--trust", action="store_true", help=TRUST_HELP)
+    _common(rp, "trust")
     rp.add_argument("--compare", action="append", default=[], metavar="LABEL=DIR",
-                    help="a deep-RL baseline run (ars_workers.examples.drl_baseline) to draw next to a run's "
-                         "learning curve (paper Fig. 5); for a sweep over mdp.weights, a folder of DIR/*/eval.json "
-                         "(`ars-dist eval --json`, controller LABEL, one per ω) to draw against the weights "
-                         "(paper Fig. 10)")
+                    help="beside a run: a drl_baseline run's learning curve (Fig. 5); beside a sweep over mdp.weights: "
+                         "DIR/*/eval.json of controller LABEL, one per ω, against the weights (Fig. 10)")
     b = sub.add_parser("bench", help="performance ratios, measured side by side (a few minutes)")
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
-    b.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    _common(b, "set")
     b.add_argument("--episodes", type=int, default=6, help="episodes per side for the per-episode ratios")
     b.add_argument("--growth", action="store_true", help="also: rollout time vs n and demand, iteration time vs K")
     b.add_argument("--json", type=Path, dest="json_out", metavar="FILE")
@@ -137,25 +132,8 @@ def _write_json(path: Path | None, doc: dict[str, Any]) -> None:
         run_files.atomic_write_bytes(path, run_files.json_text(doc, indent=1).encode())
 
 
-def _progress(total: int) -> Any:
-    """One stderr line per iteration: reward, the last evaluation, throughput and time left."""
-    last_eval = ["–"]
-
-    def show(row: dict[str, Any]) -> None:
-        if row["eval_energy_per_vehicle_wh"] is not None:
-            last_eval[0] = f"{row['eval_energy_per_vehicle_wh']:.1f} Wh {row['eval_delay_per_vehicle_s']:.1f} s"
-        elif row["eval_return"] is not None:
-            last_eval[0] = f"return {row['eval_return']:.3f}"
-        left = (total - row["iteration"]) * row["elapsed_s"] / max(row["iterations_this_session"], 1)
-        eta = time.strftime("%M:%S", time.gmtime(left)) if left < 3600 else f"{left / 3600:.1f} h"
-        print(f"iter {row['iteration']}/{total}  reward {row['reward_mean']:.2f}  eval {last_eval[0]}  "
-              f"{row['rollouts_per_s']:.1f} rollouts/s  ETA {eta}", file=sys.stderr, flush=True)
-    return show
-
-
 def cmd_train(args: argparse.Namespace) -> int:
     from ars_dist.experiments import train_run
-    from ars_dist.pool.worker_pool import start_pool
 
     plan = train_run.plan(args.config, args.overrides, args.out, args.resume, args.force, args.trust, args.dry_run)
     _preflight(plan.config, args.address)
@@ -166,7 +144,7 @@ def cmd_train(args: argparse.Namespace) -> int:
     total = plan.config.ars.iterations
     print(f"training {plan.config.name}: {total} iterations × {2 * plan.config.ars.directions} rollouts on "
           f"{len(pool.actors)} workers → {plan.out}", file=sys.stderr, flush=True)
-    state = train_run.start(plan, pool, _progress(total))
+    state = train_run.start(plan, pool, train_run.progress_printer(total))
     print(json.dumps({"run_dir": str(plan.out), "iteration": state.iteration,
                       "theta_sha256": run_files.theta_sha256(state.theta)}))
     return EXIT_OK
@@ -174,7 +152,6 @@ def cmd_train(args: argparse.Namespace) -> int:
 
 def cmd_eval(args: argparse.Namespace) -> int:
     from ars_dist.experiments import eval_run, evaluation
-    from ars_dist.pool.worker_pool import start_pool
 
     request = eval_run.EvalRequest(
         args.target, args.overrides, args.controllers, tuple(args.policies), args.seeds, args.split, args.episodes,
@@ -193,35 +170,28 @@ def cmd_eval(args: argparse.Namespace) -> int:
 def cmd_sweep(args: argparse.Namespace) -> int:
     from ars_dist.experiments import sweep_grid, sweep_run
     from ars_dist.experiments.sweep_dir import SweepDir
-    from ars_dist.pool.worker_pool import start_pool
 
     sweep = sweep_grid.load_sweep(args.sweep_file, args.overrides, args.grid)
     for cell in sweep.cells:
         _preflight(cell.config)
     folder = SweepDir(args.out or Path("runs") / "sweeps" / sweep.name)
-    writable_folder(folder.path, "--out")
-    if not folder.may_write():
-        raise BadInput(f"--out {folder.path} holds files that are not a sweep's (no cells/): choose another folder")
+    folder.check_writable("--out")
     done = folder.finished_cells(sweep)
     ray_session.check(args.address)
     if args.dry_run:
-        return _dry_run({"command": "sweep", "out": str(folder.path), "cells": len(sweep.cells), "finished": done,
-                         "config_sha256": {c.cell_id: c.config.sha256() for c in sweep.cells}})
+        return _dry_run(sweep.summary(folder.path, done))
     run_lock.hold(folder.path, "--out")
     done = folder.finished_cells(sweep)  # again, now that no other sweep can write here
     pool = start_pool(sweep.base, args.workers, args.address)
     print(f"sweep {sweep.name}: {len(sweep.cells)} cells ({done} already finished), {sweep.parallel} at a time on "
           f"{len(pool.actors)} workers → {folder.path}", file=sys.stderr, flush=True)
-    started = time.perf_counter()
-    results = sweep_run.run(sweep, pool, folder.path)
-    sweep_run.write_provenance(sweep, results, folder.path, time.perf_counter() - started)
+    sweep_run.run_and_record(sweep, pool, folder.path)
     print((folder.path / "results.md").read_text())
     return EXIT_OK
 
 
 def cmd_report(args: argparse.Namespace) -> int:
     from ars_dist.experiments import report, report_inputs
-    from ars_dist.pool.worker_pool import start_pool
 
     plan = report_inputs.plan(args.target, args.compare, args.trust)
     run_lock.hold(args.target, "report")  # it writes target/report/

@@ -32,7 +32,8 @@ class ConfigError(BadInput):
 class _Section(BaseModel):
     # Every float finite (inf/nan refused); bounds below are physical or practical limits, so an absurd
     # value is a one-line error here instead of a NaN θ or a SUMO traceback later.
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    # Each field's docstring is its description (the configuration reference is generated from them).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, use_attribute_docstrings=True)
 
     @field_validator("*", mode="before")
     @classmethod
@@ -46,8 +47,11 @@ class _Section(BaseModel):
 
 class Turning(_Section):
     straight: float = Field(0.7, ge=0, le=1)
+    """Share of background cars that go straight at the intersection (the three shares sum to 1)."""
     left: float = Field(0.15, ge=0, le=1)
+    """Share of background cars that turn left."""
     right: float = Field(0.15, ge=0, le=1)
+    """Share of background cars that turn right."""
 
     @model_validator(mode="after")
     def _sums_to_one(self) -> Turning:
@@ -58,15 +62,17 @@ class Turning(_Section):
 
 class Platoon(_Section):
     hdvs: int = Field(3, ge=1, le=7)
+    """n, the human-driven (IDM) cars behind the lead CAV: the paper's 1+n platoon (Table I: 3)."""
     headway: float = Field(2.0, gt=0, le=60)
-    # Insertion speed (the paper leaves it open): a number (m/s); 0 (SUMO's own default, which the
-    # paper's set-up would have used) = a platoon starting from standstill, its kinetic energy paid for
-    # inside the energy window; "max" = the highest safe speed ≤ V_max, as a platoon from upstream.
+    """Time between two platoon cars' scheduled departures (s)."""
     depart_speed: Literal["max"] | float = 0.0
-    # Who is automated, front to back: "C" a CAV (every CAV runs the same linear policy on its own local
-    # state: itself and the cars behind it up to the next CAV), "H" a human (IDM) car. The lead is a CAV.
-    # Unset: the paper's "C" + hdvs × "H". A pattern sets `hdvs` to the number of cars behind the lead.
+    """Insertion speed (m/s), or 'max' (the highest safe speed up to V_max, as a platoon from upstream). 0, SUMO's own
+    default, starts the platoon from standstill, its kinetic energy paid inside the energy window; the paper leaves
+    it open."""
     pattern: str | None = None
+    """Who is automated, front to back, e.g. 'C H H C H H': 'C' a CAV (each runs the same linear policy on its own
+    local state), 'H' a human (IDM) car; the lead is a CAV. Unset: the paper's 'C' followed by hdvs × 'H'. A pattern
+    sets hdvs."""
 
     @model_validator(mode="before")
     @classmethod
@@ -110,19 +116,28 @@ class Platoon(_Section):
 
 class Signal(_Section):
     green: float = Field(30.0, gt=0, le=600)
+    """Green time of each of the intersection's four phases (s)."""
     yellow: float = Field(3.0, gt=0, le=60)
+    """Yellow time after each green (s)."""
 
 
 class IDM(_Section):
     """Eq. 1–2 parameters of the human drivers (paper Table I)."""
 
     accel: float = Field(3.0, gt=0, le=10)
+    """IDM maximum acceleration a (m/s²)."""
     decel: float = Field(2.8, gt=0, le=10)
+    """IDM comfortable deceleration b (m/s²); a CAV braking harder than this counts as an emergency brake."""
     tau: float = Field(1.0, gt=0, le=10)
+    """IDM desired time headway T (s)."""
     min_gap: float = Field(2.0, ge=0, le=50)
+    """IDM minimum gap s₀ (m)."""
     delta: float = Field(4.0, gt=0, le=10)
+    """IDM acceleration exponent δ."""
     emergency_decel: float = Field(4.5, gt=0, le=20)
+    """SUMO's emergency deceleration of every car (m/s²)."""
     speed_dev: float = Field(0.0, ge=0, le=1)
+    """SUMO's speed deviation of the human cars (0: every driver keeps the limit exactly)."""
 
 
 Powertrain = Literal["electric", "combustion"]
@@ -136,8 +151,11 @@ class Fleet(_Section):
     """The powertrain of each vehicle class: the CAVs, the platoon's human cars, the background traffic."""
 
     cav: Powertrain = "electric"
+    """Powertrain of the CAVs."""
     hdv: Powertrain = "electric"
+    """Powertrain of the platoon's human cars."""
     background: Powertrain = "electric"
+    """Powertrain of the background traffic."""
 
 
 class Vehicles(_Section):
@@ -145,16 +163,24 @@ class Vehicles(_Section):
     combustion cars SUMO's emission model `emission_class` (fuel and CO2 per step)."""
 
     energy_preset: Literal["paper", "sumo-1.28"] = "paper"
+    """The EV parameters of SUMO's energy model: 'paper' (SUMO's documented example of the paper's time; the paper
+    gives none) or 'sumo-1.28' (today's defaults, a Kia Soul EV 2020)."""
     length: float = Field(5.0, gt=0, le=20)
+    """Length of every car (m)."""
     battery_capacity_wh: float = Field(35000.0, gt=0, le=1e6)
+    """Battery capacity of an electric car (Wh)."""
     battery_initial_charge: float = Field(0.5, gt=0, lt=1)
-    # electric | combustion for the whole fleet, or per class: {cav: electric, hdv: combustion, background: …}
+    """State of charge at insertion, as a fraction of the capacity."""
     powertrain: Powertrain | Fleet = "electric"
+    """'electric' or 'combustion' for the whole fleet, or per class {cav, hdv, background}."""
     emission_class: str = "HBEFA4/PC_petrol_Euro-6ab"
-    # Wh of fuel energy per gram = heating value (MJ/kg) / 3.6; unset: petrol's or diesel's, by the class name
+    """SUMO emission class of a combustion car (HBEFA3/…, HBEFA4/…, PHEMlight/…, PHEMlight5/…): its fuel and CO₂ per
+    step."""
     fuel_heating_value_mj_per_kg: float | None = Field(None, gt=0, le=200)
-    # CO2 charged to an electric car per kWh it draws (0: tailpipe CO2, as SUMO reports it)
+    """Lower heating value of the fuel (MJ/kg), which values a gram of fuel in Wh; unset: petrol's 43.2 or diesel's
+    43.1, by the emission class's name."""
     grid_co2_g_per_kwh: float = Field(0.0, ge=0, le=5000)
+    """CO₂ charged to an electric car per kWh it draws (g/kWh); 0 is tailpipe CO₂, as SUMO reports it."""
 
     @field_validator("powertrain", mode="before")
     @classmethod
@@ -200,9 +226,12 @@ class Contexts(_Section):
     """Scenario parameters drawn per episode from its seed (one policy for many traffic conditions):
     each a [low, high] range, unset = the scenario's own value. The paper's intersection only."""
 
-    demand_veh_per_hour: tuple[float, float] | None = None  # U(low, high)
-    green: tuple[float, float] | None = None  # U(low, high), rounded to whole seconds (one signal file each)
-    hdvs: tuple[int, int] | None = None  # uniform integer; high ≤ platoon.hdvs, the observation's slots
+    demand_veh_per_hour: tuple[float, float] | None = None
+    """[low, high]: each episode's background demand drawn U(low, high) (veh/h per approach)."""
+    green: tuple[float, float] | None = None
+    """[low, high]: each episode's green time drawn U(low, high), rounded to whole seconds (s; one signal file each)."""
+    hdvs: tuple[int, int] | None = None
+    """[low, high]: each episode's platoon size n drawn uniformly (integers; high ≤ platoon.hdvs, the state's slots)."""
 
     @model_validator(mode="after")
     def _ranges(self) -> Contexts:
@@ -222,11 +251,16 @@ class CorridorSignal(_Section):
     """One fixed-time signal of a generated corridor: a two-phase program (the main road, then the cross
     street, each followed by a yellow), started `offset` s into its cycle."""
 
-    spacing: float = Field(300.0, ge=50, le=10000)  # from the previous signal's stop line (the first: the route start)
+    spacing: float = Field(300.0, ge=50, le=10000)
+    """Distance from the previous signal's stop line (the first: from the route's start) (m)."""
     green: float = Field(30.0, gt=0, le=600)
+    """The main road's green (s)."""
     yellow: float = Field(3.0, gt=0, le=60)
-    cross_green: float | None = Field(None, gt=0, le=600)  # the cross street's green (default: green)
+    """Yellow after each green (s)."""
+    cross_green: float | None = Field(None, gt=0, le=600)
+    """The cross street's green (s); unset: the main road's."""
     offset: float = Field(0.0, ge=0, le=3600)
+    """Where in its cycle the program starts at t = 0 (s): green waves."""
 
 
 class Corridor(_Section):
@@ -235,9 +269,13 @@ class Corridor(_Section):
     `cross_demand_veh_per_hour` straight across each junction, each way."""
 
     signals: list[CorridorSignal] = Field(min_length=1, max_length=20)
-    exit_length: float = Field(300.0, ge=50, le=10000)  # after the last signal
-    cross_length: float = Field(200.0, ge=50, le=10000)  # each cross-street arm
+    """The corridor's signals in driving order (1–20)."""
+    exit_length: float = Field(300.0, ge=50, le=10000)
+    """Length of the main road after the last signal (m)."""
+    cross_length: float = Field(200.0, ge=50, le=10000)
+    """Length of each cross-street arm (m)."""
     cross_demand_veh_per_hour: float = Field(150.0, ge=0, le=3600)
+    """Background demand straight across each junction, each way (veh/h)."""
 
 
 class Flow(_Section):
@@ -245,34 +283,53 @@ class Flow(_Section):
     SUMO-independent shortest path by length)."""
 
     origin: str = Field(min_length=1)
+    """Edge id the flow starts on."""
     destination: str = Field(min_length=1)
+    """Edge id the flow ends on (shortest path by length)."""
     veh_per_hour: float = Field(gt=0, le=3600)
+    """Poisson arrival rate of the flow (veh/h)."""
 
 
 class Scenario(_Section):
     lane_length: float = Field(500.0, gt=50, le=10000)
+    """L, the length of each approach of the paper's intersection (m); the platoon's trip is accounted over it."""
     speed_limit: float = Field(13.88, gt=0, le=70)
+    """V_max, the speed limit and the IDM's desired speed (m/s; 13.88 = 50 km/h)."""
     demand_veh_per_hour: float = Field(400.0, ge=0, le=3600)
+    """Background demand per approach (veh/h); on a corridor, along the whole main road."""
     turning: Turning = Turning()
+    """The background traffic's turning shares at the paper's intersection."""
     preload: tuple[float, float] = (180.0, 220.0)
+    """[low, high]: the pre-load time t_p ~ U(low, high) of background traffic before the platoon is inserted (s)."""
     platoon: Platoon = Platoon()
+    """The platoon: its size, headway, insertion speed and who is automated."""
     step_length: float = Field(0.1, ge=0.001, le=1)
+    """SUMO's step Δt (s)."""
     signal: Signal = Signal()
+    """The paper's fixed-time program (four phases, each green then yellow)."""
     idm: IDM = IDM()
+    """The human drivers' car-following model (paper eq. 1–2, Table I)."""
     vehicles: Vehicles = Vehicles()
-    # Beyond the paper's one intersection: a generated corridor, or the user's own network (a .net.xml,
-    # the platoon's route as edge ids or an origin and destination, fixed-time programs from the network
-    # or additional files, background demand from route files and/or `background` flows). Relative
-    # paths are resolved against the config file's folder when it is loaded.
+    """Vehicle size, powertrains and the energy or emission model."""
     corridor: Corridor | None = None
+    """A generated straight corridor through k signals instead of the paper's intersection."""
     network: str | None = None
+    """A user's SUMO network (.net.xml) instead of the paper's intersection; relative to the config file."""
     route: list[str] | None = None
+    """With network: the platoon's route as edge ids (or give origin and destination)."""
     origin: str | None = None
+    """With network: the platoon's first edge (the route is the shortest path to destination)."""
     destination: str | None = None
+    """With network: the platoon's last edge."""
     additional_files: list[str] = Field(default_factory=list)
+    """With network: SUMO additional files (e.g. signal programs), relative to the config file."""
     route_files: list[str] = Field(default_factory=list)
+    """With network: SUMO route files of background traffic, relative to the config file."""
     background: list[Flow] = Field(default_factory=list)
+    """With network: background flows (seeded Poisson arrivals, origin → destination)."""
     contexts: Contexts | None = None
+    """Scenario parameters drawn per episode from its seed (one policy for many conditions; the paper's intersection
+    only)."""
 
     def free_flow_bound_s(self) -> float | None:
         """The platoon's free-flow time to its last stop line where the config alone tells it (the paper's
@@ -335,61 +392,73 @@ class Scenario(_Section):
 
 class Weights(_Section):
     energy: float = Field(6.0, ge=0, le=1e6)
+    """ω₁, the weight of energy in the reward (per Wh, or per g CO₂ with mdp.energy_unit co2_g)."""
     delay: float = Field(1.0, ge=0, le=1e6)
+    """ω₂, the weight of delay in the reward (per s)."""
 
 
 class Chi(_Section):
     """Fill values when no leader is within range (eq. 9–11)."""
 
     x: float = Field(500.0, gt=0, le=1e5)
+    """χ_x, the gap reported when no leader is within range (m); also the range the leader is looked for in."""
     v: float = Field(13.88, ge=-1e3, le=1e3)
+    """χ_v, the speed difference reported with no leader (m/s)."""
     a: float = Field(7.5, ge=-1e3, le=1e3)
+    """χ_a, the acceleration difference reported with no leader (m/s²)."""
 
 
 class Mdp(_Section):
-    # episodic: eq. 14 at t_final. distributed: per step −ω1·e_i(t) − ω2·(Δt_i − Δx_i/V_max), whose
-    # undiscounted sum is the episodic return. distributed_distance: the literal per-step
-    # −ω1·e_i(t) + ω2·Δx_i/V_max, whose sum telescopes to a constant distance term (energy-only).
     reward: Literal["episodic", "distributed", "distributed_distance"] = "episodic"
+    """episodic: eq. 14 once at the end (ER). distributed: per step −ω₁·e_i(t) − ω₂·(Δt_i − Δx_i/V_max), whose
+    undiscounted sum is the episodic return (DR). distributed_distance: the literal per-step −ω₁·e_i(t) +
+    ω₂·Δx_i/V_max (energy only, its distance term a constant)."""
     weights: Weights = Weights()
+    """ω₁ (energy) and ω₂ (delay) of eq. 14."""
     decision_interval: float = Field(1.0, gt=0, le=60)
+    """Time the policy's acceleration is held (s): one MDP step."""
     horizon: float = Field(600.0, gt=0, le=36000)
+    """Episode cap after the platoon departs (s)."""
     a_min: float = Field(-4.5, ge=-20, lt=0)
+    """Lower clip of the policy's acceleration ã (m/s²)."""
     a_max: float = Field(3.0, gt=0, le=20)
+    """Upper clip of the policy's acceleration ã (m/s²)."""
     chi: Chi = Chi()
-    # Extra delay (s) charged to each platoon vehicle that has not crossed when the episode is cut
-    # (horizon cap, collision, teleport).
+    """The state's fill values when no leader is within range (eq. 9–11)."""
     incomplete_delay_penalty: float = Field(300.0, ge=0, le=1e5)
-    # The delay of a car cut short of the line. paper: eq. 15 at the cut, its time since t_0 less the
-    # whole route's free-flow time (what every published result used; on a route longer than the horizon
-    # covers it would pay a car for not crossing, so such configs are refused). remaining: as if it drove
-    # the rest at free flow from the cut on — its time less the free-flow time of the distance it covered,
-    # never negative.
+    """Extra delay charged to each platoon car that has not crossed when the episode is cut (horizon cap, collision,
+    teleport) (s)."""
     cut_delay: Literal["paper", "remaining"] = "paper"
-    # Energy window (the paper counts e_i "when vehicle i enters the intersection"): energy is
-    # integrated from the scheduled departure until the car is this far past the stop line (m).
-    # 0 = at the stop line. With > 0 the episode also waits for every car to leave its window.
+    """The delay of a car cut short of the line. paper: eq. 15 at the cut, its time less the whole route's free-flow
+    time (what every published result used; refused where it would pay a car for not crossing). remaining: its time
+    less the free-flow time of the distance it covered, never negative."""
     energy_after_line: float = Field(0.0, ge=0, le=400)
-    # none: the paper's policy, ã = θ·(x − μ)/σ. glosa: a residual policy, ã = a_GLOSA + θ·(x − μ)/σ,
-    # so θ = 0 drives exactly like the GLOSA baseline and ARS searches around it.
+    """Energy is counted from the scheduled departure until the car is this far past the stop line (m); 0: at the line.
+    With > 0 the episode also waits for every car to leave its window."""
     base_controller: Literal["none", "glosa"] = "none"
-    # The unit of the energy term e_i that ω1 weighs: Wh (battery energy of an electric car, fuel energy
-    # — heating value × fuel — of a combustion car) or grams of CO2 (tailpipe; electric: the grid factor).
+    """none: the paper's policy ã = θ·(x − μ)/σ. glosa: a residual policy ã = a_GLOSA + θ·(x − μ)/σ, so θ = 0 drives
+    like the GLOSA baseline."""
     energy_unit: Literal["wh", "co2_g"] = "wh"
+    """What ω₁ weighs: wh (battery energy of an electric car, fuel energy of a combustion car) or co2_g (tailpipe CO₂;
+    electric: the grid factor)."""
 
 
 class Ars(_Section):
     """Algorithm 1. Paper symbols: K = directions, b = top_directions, α = step_size, ν = noise."""
 
     iterations: int = Field(100, ge=0, le=1_000_000)
+    """ARS iterations (updates of θ)."""
     directions: int = Field(32, ge=1, le=10_000)
+    """K, the random directions per iteration (2K rollouts)."""
     top_directions: int = Field(16, ge=1, le=10_000)
+    """b, the best directions kept for the update (b ≤ K)."""
     step_size: float = Field(0.02, gt=0, le=100)
+    """α, the step size of the update."""
     noise: float = Field(0.2, gt=0, le=100)
-    # Subtracted from every step's reward in the training rollouts only (Mania et al.'s "shift": the
-    # locomotion tasks' survival bonus, which else rewards standing still); evaluations report the
-    # env's own return.
+    """ν, the scale of the perturbations θ ± νδ."""
     reward_shift: float = Field(0.0, ge=-1e6, le=1e6)
+    """Subtracted from every step's reward in the training rollouts only (Mania et al.'s shift against a survival
+    bonus); evaluations report the env's own return."""
 
     @model_validator(mode="after")
     def _check(self) -> Ars:
@@ -407,16 +476,25 @@ RENAMED_ENVS = {"workers.toy_env:make": "ars_workers.examples.toy_env:make",
 
 class Workers(_Section):
     count: int = Field(2, ge=1, le=10_000)
+    """Rollout workers: Ray actors, each one CPU and one simulation."""
     backend: Literal["libsumo", "traci"] = "libsumo"
-    gui: bool = False  # with backend traci: watch the episodes in sumo-gui
+    """libsumo (in-process, fast) or traci (a sumo subprocess over a socket: the same results, about 18× slower; needed
+    for the GUI)."""
+    gui: bool = False
+    """With backend traci: watch the episodes in sumo-gui."""
     env: str = "default"
-    # Keyword arguments of the env: for `gymnasium:<id>`, of gymnasium.make (e.g. max_episode_steps).
+    """'default' (the platoon env), 'module:callable' (a factory config → env with reset(seed) and step(a)) or
+    'gymnasium:<id>' (any registered Gymnasium env with Box spaces); ars_workers.examples.toy_env:make and
+    …lqr_env:make are small envs with known optima."""
     env_kwargs: dict[str, Any] = Field(default_factory=dict)
+    """Keyword arguments of the env; for gymnasium:<id>, of gymnasium.make (e.g. max_episode_steps)."""
     task_timeout: float = Field(300.0, gt=0, le=86_400)
+    """Seconds a rollout task may run before its worker is presumed hung, killed and the task re-issued (s)."""
     max_task_attempts: int = Field(3, ge=1, le=100)
-    # P > 0: every episode starts from one of P pre-load states (slot = seed mod P), kept in each
-    # worker, instead of simulating its own pre-load. Faster; less diverse. Off by default.
+    """Attempts of one rollout task before the run stops, naming the task's iteration, direction and env seed."""
     prewarmed_states: int = Field(0, ge=0, le=64)
+    """P > 0: every training episode starts from one of P pre-load states (slot = seed mod P) kept in each worker,
+    instead of simulating its own pre-load. Faster, less diverse; 0 = off."""
 
     @property
     def runs_platoon(self) -> bool:
@@ -443,7 +521,8 @@ class Workers(_Section):
 class Baselines(_Section):
     """Rule-based controllers evaluated next to ARS."""
 
-    glosa_min_speed: float = Field(4.0, gt=0, le=70)  # GLOSA never advises slower than this (m/s)
+    glosa_min_speed: float = Field(4.0, gt=0, le=70)
+    """GLOSA never advises slower than this (m/s)."""
 
 
 class Seeds(_Section):
@@ -451,8 +530,11 @@ class Seeds(_Section):
     tuning choice, the evaluations during training), test (what results report; never for choosing)."""
 
     train: tuple[int, int] = (1_000_000, 2**31 - 1)
+    """[first, last] env seeds the trainer draws its rollouts from (inclusive)."""
     validation: tuple[int, int] = (100_000, 199_999)
+    """[first, last] seeds for every tuning choice and the evaluations during training."""
     test: tuple[int, int] = (200_000, 299_999)
+    """[first, last] seeds results report on; never used to choose anything."""
 
     @model_validator(mode="after")
     def _check(self) -> Seeds:
@@ -481,19 +563,27 @@ class Seeds(_Section):
 
 class Eval(_Section):
     every: int = Field(10, ge=0, le=1_000_000)
+    """Evaluate θ on the validation seeds from seeds_from every this many iterations and at the end (0: never); the
+    best θ so far is kept in the checkpoints."""
     episodes: int = Field(8, ge=1, le=100_000)
-    # First seed of the evaluations during training: a validation seed (they pick the best θ).
+    """Episodes of each evaluation (during training, and the default of ars-dist eval)."""
     seeds_from: int = Field(100000, ge=0, lt=2**31)
+    """First seed of the evaluations during training: a validation seed."""
 
 
 class Logging(_Section):
     mcap: Literal["none", "eval", "rollouts", "all"] = "rollouts"
+    """Step records in the MCAP rollout logs for: none (no file), eval (the evaluation episodes), rollouts (the
+    training rollouts) or all."""
     every: int = Field(10, ge=1, le=1_000_000)
+    """Step records on every this many iterations (the episode and iteration messages always)."""
 
 
 class Checkpoint(_Section):
     every: int = Field(10, ge=1, le=1_000_000)
+    """Write a checkpoint every this many iterations (and at the end)."""
     keep: int = Field(3, ge=1, le=1000)
+    """Checkpoints kept (the oldest are removed)."""
 
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
@@ -515,16 +605,27 @@ def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:
 
 class Config(_Section):
     name: str = "run"
+    """The run's name: its folder runs/<name> (a plain name)."""
     seed: int = Field(0, ge=0, lt=2**32)
+    """The training seed: draws the directions and the rollouts' env seeds (same seed, same θ, bit for bit)."""
     scenario: Scenario = Scenario()
+    """The road, the traffic and the vehicles."""
     mdp: Mdp = Mdp()
+    """The MDP: reward, weights, decision interval, horizon, action bounds (paper Section III)."""
     ars: Ars = Ars()
+    """Augmented Random Search (paper Algorithm 1; K, b, α, ν)."""
     workers: Workers = Workers()
+    """The rollout workers and the env they run."""
     baselines: Baselines = Baselines()
+    """The rule-based controllers evaluated next to ARS."""
     seeds: Seeds = Seeds()
+    """The three disjoint env-seed ranges: training, validation, test."""
     eval: Eval = Eval()
+    """Evaluations during training."""
     logging: Logging = Logging()
+    """MCAP rollout logs."""
     checkpoint: Checkpoint = Checkpoint()
+    """Checkpoints (resume with ars-dist train --resume)."""
 
     @field_validator("name")
     @classmethod

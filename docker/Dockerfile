@@ -25,5 +25,5 @@ USER 1000:1000
 ENV ARS_DIST_HOME=/opt/ars-dist \
     ARS_DIST_CACHE=/home/ars/.cache/ars-dist/scenarios
 # Ray's ports (6379 GCS, 8265 dashboard, 10001 client) are deliberately not EXPOSEd: reach them over
-# SSH port-forwarding only (README, "Security defaults").
+# SSH port-forwarding only (docs/cluster.md, "Security defaults").
 CMD ["ars-dist", "--help"]

@@ -20,7 +20,8 @@ from tools import publish, results_tables
 
 REPO = Path(__file__).resolve().parents[1]
 README = REPO / "README.md"
-BLOCKS = results_tables.blocks(README)
+PAGES = [README, *sorted((REPO / "docs").glob("*.md"))]  # the README and the documentation site's pages
+BLOCKS = [(k, p, t, page.relative_to(REPO).as_posix()) for page in PAGES for k, p, t in results_tables.blocks(page)]
 DRL_MODULES = ("ars_workers.examples.drl_baseline", "workers.drl_baseline")
 
 
@@ -35,18 +36,19 @@ def _eval_docs() -> list[Path]:
                   if p.name not in ("provenance.json", "results.json", "result.json", "ppo_training.json"))
 
 
-def test_the_readme_has_results_blocks() -> None:
-    assert {kind for kind, _path, _text in BLOCKS} >= {"eval", "idm_calibration", "versus"}
+def test_the_readme_and_the_docs_have_results_blocks() -> None:
+    assert {kind for kind, _path, _text, _page in BLOCKS} >= {"eval", "idm_calibration", "versus", "headline"}
+    assert any(page == "README.md" and kind == "headline" for kind, _p, _t, page in BLOCKS)
 
 
-@pytest.mark.parametrize(("kind", "path", "text"), BLOCKS, ids=[f"{k}:{p}" for k, p, _t in BLOCKS])
-def test_readme_table_matches_its_results_file(kind: str, path: str, text: str) -> None:
+@pytest.mark.parametrize(("kind", "path", "text", "page"), BLOCKS, ids=[f"{pg}:{k}:{p}" for k, p, _t, pg in BLOCKS])
+def test_readme_table_matches_its_results_file(kind: str, path: str, text: str, page: str) -> None:
     assert text.strip() == results_tables.render(kind, path, REPO).strip(), (
-        f"README block {kind} {path} is stale: run `python -m tools.results_tables README.md`")
+        f"{page} block {kind} {path} is stale: run `python -m tools.results_tables README.md docs/*.md --write`")
 
 
 def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:
-    kind, path, text = next(b for b in BLOCKS if b[0] == "eval")
+    kind, path, text, _page = next(b for b in BLOCKS if b[0] == "eval")
     doc = json.loads((REPO / path).read_text())
     res = next(iter(doc["controllers"].values()))
     res["stats"]["delay_per_vehicle_s"]["mean"] += 0.01
@@ -308,12 +310,12 @@ def test_the_results_index_names_every_folder_and_only_files_that_exist() -> Non
     assert not missing, f"results/README.md names what does not exist: {missing}"
     folders = {f"results/{p.name}" for p in (REPO / "results").iterdir() if p.is_dir()}
     assert not folders - named, f"results/README.md has no row for {sorted(folders - named)}"
-    headings = [line.lstrip("#").strip() for line in (REPO / "README.md").read_text().splitlines()
-                if line.startswith("## ") or line.startswith("### ")]
+    headings = [line.lstrip("#").strip() for page in PAGES for line in page.read_text().splitlines()
+                if re.match(r"#{1,3} ", line)]
     for row in index.splitlines():
         if row.startswith("| ") and not row.startswith("| paper |") and not row.startswith("| what |"):
             section = row.rstrip(" |").rsplit(" | ", 1)[1]
-            assert any(h.startswith(section) for h in headings), f"no README section '{section}'"
+            assert any(h.startswith(section) for h in headings), f"no section '{section}' in the README or docs/"
 
 
 # Sweeps published before cells kept their policy: being retrained from the issue-32 queue (the README says

@@ -2,8 +2,8 @@
 
 A README table sits between `<!-- results: KIND PATH -->` and `<!-- /results -->`; `render(KIND, PATH)`
 rebuilds it from the file, so a test can fail when the README and the results drift apart.
-`python -m tools.results_tables README.md [--write]` prints every block as the files say it should
-be (or rewrites them in place). Copying a sweep into results/ is `tools.publish`.
+`python -m tools.results_tables README.md docs/*.md [--write]` prints every block as the files say it
+should be (or rewrites them in place). Copying a sweep into results/ is `tools.publish`.
 """
 
 from __future__ import annotations
@@ -660,17 +660,24 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str]) -> int:
     write = "--write" in argv
-    argv = [a for a in argv if a != "--write"]
-    readme = Path((argv or ["README.md"])[0])
-    if write:  # fill every block in place from its file
-        text = BLOCK.sub(lambda m: f"<!-- results: {m.group(1)} {m.group(2)} -->\n"
-                                   f"{render(m.group(1), m.group(2), readme.parent)}\n<!-- /results -->",
-                         readme.read_text())
-        readme.write_text(text)
-        return 0
-    for kind, path, _text in blocks(readme):
-        print(f"<!-- results: {kind} {path} -->\n{render(kind, path, readme.parent)}\n<!-- /results -->\n")
+    pages = [Path(a) for a in argv if a != "--write"] or [Path("README.md")]
+    for page in pages:
+        root = _repository_root(page)
+        if write:  # fill every block in place from its file
+            text = BLOCK.sub(lambda m, root=root: f"<!-- results: {m.group(1)} {m.group(2)} -->\n"
+                                                  f"{render(m.group(1), m.group(2), root)}\n<!-- /results -->",
+                             page.read_text())
+            page.write_text(text)
+            continue
+        for kind, path, _text in blocks(page):
+            print(f"<!-- results: {kind} {path} -->\n{render(kind, path, root)}\n<!-- /results -->\n")
     return 0
+
+
+def _repository_root(page: Path) -> Path:
+    """The folder the blocks' paths are relative to: the README's, or docs/'s parent for a page of the site."""
+    folder = page.resolve().parent
+    return folder.parent if folder.name == "docs" else folder
 
 
 if __name__ == "__main__":

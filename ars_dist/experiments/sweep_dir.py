@@ -10,7 +10,9 @@ from pathlib import Path
 from typing import Any, ClassVar
 
 from ars_dist.config import ConfigError, load
+from ars_dist.errors import BadInput
 from ars_dist.experiments.sweep_grid import Sweep
+from ars_dist.store.out_paths import writable_folder
 from ars_dist.store.run_files import CONFIG_FILE, POLICY_FILE, RunFileError
 
 
@@ -40,6 +42,12 @@ class SweepDir:
         names = {p.name for p in self.path.iterdir()
                  if not (p.name.startswith(".") and p.name.endswith(".tmp"))} - {".lock"}
         return not names or ("cells" in names and names <= self.WRITTEN)
+
+    def check_writable(self, what: str) -> None:
+        """BadInput unless a sweep may write this folder (see may_write)."""
+        writable_folder(self.path, what)
+        if not self.may_write():
+            raise BadInput(f"{what} {self.path} holds files that are not a sweep's (no cells/): choose another folder")
 
     def results(self) -> dict[str, Any]:
         """results.json, with at least one cell: RunFileError naming the file otherwise."""

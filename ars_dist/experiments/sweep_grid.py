@@ -40,6 +40,11 @@ class Sweep:
     # policy trained over scenario.contexts evaluated in each fixed context
     evaluate_in: dict[str, dict[str, Any]] | None = None
 
+    def summary(self, out: Path, finished: int) -> dict[str, Any]:
+        """What a dry run prints."""
+        return {"command": "sweep", "out": str(out), "cells": len(self.cells), "finished": finished,
+                "config_sha256": {c.cell_id: c.config.sha256() for c in self.cells}}
+
 
 def _cell_id(values: dict[str, Any]) -> str:
     def text(value: Any) -> str:

@@ -147,3 +147,11 @@ def write_provenance(sweep: Sweep, results: list[dict[str, Any]], out: Path, wal
     doc.update(cells_summary(results))
     doc["cells"] = cell_provenance(results)
     atomic_write_bytes(out / provenance.FILE, json_text(doc, indent=1).encode())
+
+
+def run_and_record(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
+    """`run`, then the sweep folder's provenance.json with this invocation's wall time."""
+    started = time.perf_counter()
+    results = run(sweep, pool, out)
+    write_provenance(sweep, results, out, time.perf_counter() - started)
+    return results

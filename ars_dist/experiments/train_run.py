@@ -4,6 +4,7 @@ checkpoint, every input checked before Ray starts (`plan`), then the training it
 from __future__ import annotations
 
 import sys
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -122,3 +123,19 @@ def start(plan: TrainPlan, pool: WorkerPool, progress: Callable[[dict[str, Any]]
               "dropped)", file=sys.stderr, flush=True)
     note = {"config_changed": {k: [old, new] for k, old, new in plan.changes}} if plan.changes else None
     return train(plan.config, pool, run, progress, state, note=note)
+
+
+def progress_printer(total: int) -> Callable[[dict[str, Any]], None]:
+    """One stderr line per iteration: reward, the last evaluation, throughput and time left."""
+    last_eval = ["–"]
+
+    def show(row: dict[str, Any]) -> None:
+        if row["eval_energy_per_vehicle_wh"] is not None:
+            last_eval[0] = f"{row['eval_energy_per_vehicle_wh']:.1f} Wh {row['eval_delay_per_vehicle_s']:.1f} s"
+        elif row["eval_return"] is not None:
+            last_eval[0] = f"return {row['eval_return']:.3f}"
+        left = (total - row["iteration"]) * row["elapsed_s"] / max(row["iterations_this_session"], 1)
+        eta = time.strftime("%M:%S", time.gmtime(left)) if left < 3600 else f"{left / 3600:.1f} h"
+        print(f"iter {row['iteration']}/{total}  reward {row['reward_mean']:.2f}  eval {last_eval[0]}  "
+              f"{row['rollouts_per_s']:.1f} rollouts/s  ETA {eta}", file=sys.stderr, flush=True)
+    return show
