@@ -293,8 +293,10 @@ class PlatoonEnv:
         at = self.layout
         lead = obs[0] if obs.ndim == 2 else obs
         if obs.ndim == 2:
+            # every car as the state reports a human car's slot (the track may redraw positions)
+            slots = self.track.hdv_slots(ego, ep.vehicles)
             vehicles = [{"id": veh.vid, "position": pos, "speed": speed, "energy_wh": veh.energy_wh}
-                        for veh, (pos, speed) in zip(ep.vehicles, self._lane_states(), strict=True)]
+                        for veh, (pos, speed) in zip(ep.vehicles, slots, strict=True)]
         else:
             vehicles = [{"id": ego.vid, "position": self.lane_length - lead[at.ego_distance],
                          "speed": lead[at.ego_speed], "energy_wh": ego.energy_wh}]
@@ -312,18 +314,6 @@ class PlatoonEnv:
         }
         self.track.decorate_record(record, obs, ep.vehicles, self._arrived)
         return record
-
-    def _lane_states(self) -> list[tuple[float, float]]:
-        """(lane position, speed) of every platoon car, as the paper's state fills them (for records)."""
-        out = []
-        for veh in self._current().vehicles:
-            if veh.cross is not None:
-                out.append((self.lane_length, self.vmax))
-            elif veh.active:
-                out.append((self._sim.vehicle.getLanePosition(veh.vid), self._sim.vehicle.getSpeed(veh.vid)))
-            else:
-                out.append((0.0, 0.0))
-        return out
 
     # ------------------------------------------------------------------ one SUMO step
     def _command_ego(self, a_tilde: float, link_state: str, vid: str = EGO_ID) -> dict[str, float] | None:
