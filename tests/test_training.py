@@ -11,7 +11,8 @@ from ars_dist.config import Config
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store.run_files import RunDir, inspect, theta_sha256
+from ars_dist.store.run_files import RunDir, theta_sha256
+from ars_dist.store.snapshots import inspect
 from ars_workers.examples import toy_env
 
 # Small but real: the paper's scenario with a 1+1 platoon, 2 directions, 3 iterations.
