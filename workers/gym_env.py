@@ -24,9 +24,7 @@ class PlatoonGymEnv(gym.Env):
         if self.config.scenario.platoon.pattern is not None and self.config.scenario.platoon.members().count("C") > 1:
             raise ValueError("scenario.platoon.pattern: the Gymnasium adapter drives one CAV; a platoon with "
                              f"several ('{self.config.scenario.platoon.pattern}') trains with ars-dist only")
-        from ars_workers.env_factory import platoon_env
-
-        self.platoon: PlatoonEnv = platoon_env(self.config)  # type: ignore[assignment]
+        self.platoon = PlatoonEnv(self.config)  # on the config's track: intersection, corridor or network
         self.ego_mode = ego_mode
         dim = self.platoon.obs_dim
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)
