@@ -199,7 +199,8 @@ def test_the_layout_names_every_position() -> None:
 
 
 def test_the_envs_satisfy_the_env_protocol() -> None:
-    from ars_workers.env_factory import Env, resolve
+    from ars_workers.env_factory import resolve
+    from ars_workers.env_protocol import Env
     from ars_workers.examples.toy_env import ToyLinearEnv
 
     platoon = resolve("default")(Config())

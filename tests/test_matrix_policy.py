@@ -157,7 +157,8 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
     assert proc.returncode == 2 and "workers.env: gymnasium:NoSuchEnv-v0: Environment `NoSuchEnv` doesn't exist" \
         in proc.stderr
     assert not (tmp_path / "a").exists()
-    from ars_workers.env_factory import EnvFactoryError, resolve
+    from ars_workers.env_factory import resolve
+    from ars_workers.env_protocol import EnvFactoryError
 
     discrete = r"gymnasium:CartPole-v1 has an action space Discrete\(2\); ARS needs a 1-D Box"
     with pytest.raises(EnvFactoryError, match=discrete):

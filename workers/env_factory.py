@@ -1,48 +1,16 @@
-"""The env contract of the worker side, and `workers.env` ("default", "module:callable" or
-"gymnasium:<env id>") resolved to a factory config → env."""
+"""`workers.env` ("default", "module:callable" or "gymnasium:<env id>") resolved to a factory config → env,
+and the driver's pre-flight of it. The contract an env meets is `env_protocol`."""
 
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Sequence
-from typing import Any, Protocol, runtime_checkable
+from typing import TYPE_CHECKING, Any
 
-import numpy as np
+from ars_workers.env_protocol import EnvFactory, EnvFactoryError
 
-from ars_dist.errors import BadInput
+if TYPE_CHECKING:
+    from ars_workers.platoon.env import PlatoonEnv
 
-
-@runtime_checkable
-class Env(Protocol):
-    """What a rollout needs of an env: the platoon env, the toy env and a user's factory all provide it.
-    `step` returns (next observation, reward, done, info); info of the last step is the episode's.
-    An env with several actions says so with an `action_dim` attribute (m; absent means 1) and takes a
-    length-m array in `step`; see `action_dim`."""
-
-    @property
-    def observation_names(self) -> Sequence[str]: ...
-
-    def reset(self, seed: int) -> np.ndarray: ...
-
-    def step(self, action: Any) -> tuple[np.ndarray, float, bool, dict[str, Any]]: ...
-
-    def close(self) -> None: ...
-
-
-@runtime_checkable
-class DrivesBaselines(Env, Protocol):
-    """A capability beyond `Env`: an env whose own controllers can drive the ego (the rule-based baselines
-    IDM and GLOSA, and SUMO's IDM), named in `ego_modes` and chosen at `reset`, and which can record each
-    decision step for the rollout logs when `record_decisions` is set. The platoon env has it; a
-    Gymnasium env or a user's factory need not."""
-
-    ego_modes: Sequence[str]
-    record_decisions: bool
-
-    def reset(self, seed: int, ego_mode: str = "policy") -> np.ndarray: ...
-
-
-EnvFactory = Callable[[Any], Env]
 
 DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
 
@@ -50,16 +18,7 @@ DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
 GYMNASIUM_PREFIX = "gymnasium:"
 
 
-class EnvFactoryError(BadInput):
-    """The env factory named in the config cannot be imported."""
-
-
-def action_dim(env: Any) -> int:
-    """m, the number of actions the env takes per step (1 unless it says otherwise)."""
-    return int(getattr(env, "action_dim", 1))
-
-
-def platoon_env(config: Any) -> Env:
+def platoon_env(config: Any) -> PlatoonEnv:
     """The platoon env on the config's track: the paper's intersection, or a route through several signals
     (a corridor or the user's network)."""
     from ars_workers.platoon.env import PlatoonEnv

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_workers.env_factory import EnvFactoryError
+from ars_workers.env_protocol import EnvFactoryError
 
 
 def _gymnasium() -> Any:

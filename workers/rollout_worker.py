@@ -20,7 +20,8 @@ from ars_dist.algo.policy import LinearPolicy
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import BASELINES, CONTROLLERS, Config, from_dict
 from ars_dist.protocol import ConfigHandle, Done, EpisodeInfo, EpisodeTask, PairResult, PairTask, Params
-from ars_workers.env_factory import DrivesBaselines, Env, action_dim, resolve
+from ars_workers.env_factory import resolve
+from ars_workers.env_protocol import DrivesBaselines, Env, action_dim
 from ars_workers.rollouts import run_rollout
 
 MAX_ENVS = 8  # configs kept per worker; more are rebuilt on demand (the scenario files stay cached)

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_workers.env_factory import DrivesBaselines, Env
+from ars_workers.env_protocol import DrivesBaselines, Env
 
 
 @dataclass
