@@ -69,3 +69,30 @@ def test_toy_env_reaches_its_known_optimum(ray_local, tmp_path: Path) -> None:
     np.testing.assert_allclose(effective, toy_env.WEIGHTS, atol=0.15)
     assert start < -50
     assert final > 5e-3 * start
+
+
+def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path: Path) -> None:
+    """A run whose validation return falls after an early peak (α too large for the toy env) keeps the peak's
+    θ in policy_best.npz: the θ a shorter run that stops at the peak ends with, bit for bit."""
+    import json
+
+    from ars_dist.store.run_files import load_policy
+
+    config = Config().replace(**{
+        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 12, "ars.directions": 4,
+        "ars.top_directions": 2, "ars.step_size": 1.0, "ars.noise": 0.05, "eval.every": 1, "eval.episodes": 2,
+        "logging.mcap": "none"})
+    pool = WorkerPool(config, 2)
+    try:
+        train(config, pool, RunDir.create(tmp_path / "long", config))
+        returns = [json.loads(line)["eval_return"] for line in (tmp_path / "long" / "metrics.jsonl").open()]
+        peak = 1 + int(np.argmax(returns))
+        short = config.replace(**{"ars.iterations": peak})
+        stopped = train(short, pool, RunDir.create(tmp_path / "short", short))
+    finally:
+        pool.shutdown()
+    best, final = load_policy(tmp_path / "long" / "policy_best.npz"), load_policy(tmp_path / "long" / "policy.npz")
+    assert peak < 12 and returns[peak - 1] > returns[-1] + 10  # it did fall after the peak
+    assert best.iteration == peak and final.iteration == 12
+    assert theta_sha256(best.theta) == theta_sha256(stopped.theta) != theta_sha256(final.theta)
+    assert best.stats.count == stopped.stats.count

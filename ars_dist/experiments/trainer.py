@@ -185,6 +185,10 @@ class _Session:
         if (every and state.iteration % every == 0) or state.iteration == total:
             found = _evaluate(self.pool, config, state, log)
             state = state.evaluated(found)
+            if state.best_eval is not None and state.best_eval["iteration"] == state.iteration:
+                # a new best validation return: the θ a user should deploy if a later one gets worse
+                run.save_policy(PolicySnapshot(state.best_theta, state.best_stats, state.iteration, config, names),
+                                best=True)
         row.update({f"eval_{k}": found.get(k) for k in EVAL_KEYS})
         run.save_policy(PolicySnapshot(state.theta, state.stats, state.iteration, config, names))
         row["wall_s"] = time.perf_counter() - t0

@@ -22,6 +22,7 @@ from ars_dist.store.run_lock import is_only_lock
 CONFIG_FILE = "config.yaml"
 METRICS_FILE = "metrics.jsonl"
 POLICY_FILE = "policy.npz"
+POLICY_BEST_FILE = "policy_best.npz"  # the θ with the best validation return so far (eval.every)
 INPUTS_FILE = "inputs.json"  # sha256 of every file the config names (network, additional, route files)
 
 
@@ -238,8 +239,9 @@ class RunDir:
             fh.flush()
             os.fsync(fh.fileno())
 
-    def save_policy(self, snap: PolicySnapshot) -> None:
-        save_policy(self.path / POLICY_FILE, snap)
+    def save_policy(self, snap: PolicySnapshot, best: bool = False) -> None:
+        """policy.npz (the latest θ), or with `best` policy_best.npz (the best validated so far)."""
+        save_policy(self.path / (POLICY_BEST_FILE if best else POLICY_FILE), snap)
 
 
 def default_run_dir(config: Config, root: Path = Path("runs")) -> Path:
