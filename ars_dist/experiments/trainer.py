@@ -108,6 +108,7 @@ def run_iteration(
         "sigma_r": update.sigma_r,
         "delta_theta_norm": update.step_norm,
         "worker_busy_s": map_stats.busy_s,
+        "pair_busy_s": map_stats.task_busy_s,  # per direction k: what the cluster model (cluster_model) replays
         "obs_count": stats.count,
         "task_retries": map_stats.retries,
         "worker_restarts": map_stats.restarts,

@@ -38,6 +38,7 @@ class MapStats:
     timeouts: int = 0
     pids: set[int] = field(default_factory=set)
     node_ids: set[str] = field(default_factory=set)
+    task_busy_s: list[float | None] = field(default_factory=list)  # per task, in task order: its worker's time
 
 
 @dataclass
@@ -95,7 +96,7 @@ class _Dispatch:
         self.running: dict[Any, _Slot] = {}  # ref → the slot it runs on
         self.results: list[Any] = [None] * len(tasks)
         self.done = 0
-        self.stats = MapStats()
+        self.stats = MapStats(task_busy_s=[None] * len(tasks))
         self.stalled_since: float | None = None
 
     @property
@@ -145,6 +146,7 @@ class _Dispatch:
             self.results[entry.index] = answer.result
             self.done += 1
             self.stats.busy_s += answer.busy_s
+            self.stats.task_busy_s[entry.index] = answer.busy_s
             self.stats.pids.add(answer.pid)
             self.stats.node_ids.add(answer.node_id)
 

@@ -1,0 +1,148 @@
+"""A model of one ARS iteration on N workers, to say how many workers are worth having for a given K.
+
+An iteration's K rollout pairs go out as the pool sends them (`pool.worker_pool`): every worker is topped up
+round-robin to TASKS_IN_FLIGHT_PER_WORKER tasks, runs its own queue in order, and is topped up again
+each time it finishes one. `dispatch` replays that order event by event over given pair durations; the
+iteration ends with its slowest worker. `predict` draws K pair durations from those a real run measured
+(`metrics.jsonl`'s `pair_busy_s`) for each N and K. Pure Python: no Ray, no SUMO.
+
+`python -m ars_dist.experiments.cluster_model RUN_DIR [--json FILE]` prints the table for a run.
+"""
+
+from __future__ import annotations
+
+import heapq
+import json
+import sys
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ars_dist.pool.worker_pool import TASKS_IN_FLIGHT_PER_WORKER
+
+WORKERS = (1, 2, 8, 32, 128, 512)
+DIRECTIONS = (8, 32, 128, 230)
+
+
+@dataclass(frozen=True)
+class Schedule:
+    """One iteration as dispatched: its wall time and each worker's busy time."""
+
+    wall_s: float
+    busy_s: tuple[float, ...]
+
+    @property
+    def utilisation(self) -> float:
+        return sum(self.busy_s) / (len(self.busy_s) * self.wall_s) if self.wall_s > 0 else 1.0
+
+
+def dispatch(durations: Sequence[float], workers: int, depth: int = TASKS_IN_FLIGHT_PER_WORKER) -> Schedule:
+    """The pool's dispatch of tasks with these durations (in task order) on `workers` workers."""
+    waiting = deque(range(len(durations)))
+    queues: list[deque[int]] = [deque() for _ in range(workers)]
+
+    def top_up() -> None:  # WorkerPool's submit: `depth` round-robin passes over the workers
+        for _ in range(depth):
+            for queue in queues:
+                if waiting and len(queue) < depth:
+                    queue.append(waiting.popleft())
+
+    top_up()
+    busy = [0.0] * workers
+    running: list[tuple[float, int, int]] = []  # (finish time, task, worker): ties go to the earlier task
+    for w, queue in enumerate(queues):
+        if queue:
+            heapq.heappush(running, (float(durations[queue[0]]), queue[0], w))
+    wall = 0.0
+    while running:
+        finish, task, w = heapq.heappop(running)
+        queues[w].popleft()
+        busy[w] += float(durations[task])
+        wall = max(wall, finish)
+        top_up()
+        if queues[w]:  # its next queued task starts as this one ends
+            heapq.heappush(running, (finish + float(durations[queues[w][0]]), queues[w][0], w))
+    return Schedule(wall, tuple(busy))
+
+
+def measured_pairs(run_dir: Path) -> tuple[list[list[float]], list[float]]:
+    """Per iteration of a run: its pairs' busy times (k order) and its measured rollout wall (ValueError for a
+    run written before metrics kept per-pair times)."""
+    pairs, walls = [], []
+    for line in (run_dir / "metrics.jsonl").read_text().splitlines():
+        row = json.loads(line)
+        if not row.get("pair_busy_s") or None in row["pair_busy_s"]:
+            raise ValueError(f"{run_dir / 'metrics.jsonl'} has no pair_busy_s (a run from before the cluster model)")
+        pairs.append([float(x) for x in row["pair_busy_s"]])
+        walls.append(float(row["rollout_wall_s"]))
+    return pairs, walls
+
+
+def driver_overhead_s(pairs: list[list[float]], walls: list[float], workers: int) -> float:
+    """The median per iteration of measured wall − modelled makespan: what the driver and Ray add (the
+    straggler cost is inside the makespan)."""
+    return float(np.median([w - dispatch(p, workers).wall_s for p, w in zip(pairs, walls, strict=True)]))
+
+
+def predict(durations: Sequence[float], workers: int, directions: int, draws: int = 200,
+            seed: int = 0) -> dict[str, float]:
+    """Mean over `draws` iterations of K pairs drawn (with replacement) from measured `durations`: the
+    makespan, the utilisation, the speed-up over one worker, and the straggler share of the wall (idle
+    workers waiting for the iteration's last pairs)."""
+    rng = np.random.default_rng(seed)
+    pool = np.asarray(durations, dtype=float)
+    walls, utils, speedups = [], [], []
+    for _ in range(draws):
+        sample = rng.choice(pool, size=directions, replace=True)
+        schedule = dispatch(sample.tolist(), workers)
+        walls.append(schedule.wall_s)
+        utils.append(schedule.utilisation)
+        speedups.append(float(sample.sum()) / schedule.wall_s)
+    return {"workers": workers, "directions": directions, "wall_s": float(np.mean(walls)),
+            "utilisation": float(np.mean(utils)), "speedup": float(np.mean(speedups)),
+            "straggler_share": 1.0 - float(np.mean(utils))}
+
+
+def table(run_dir: Path, workers: Sequence[int] = WORKERS, directions: Sequence[int] = DIRECTIONS) -> dict[str, Any]:
+    """Every (N, K) of the model from one run's measured pairs, and the driver's overhead at the run's N."""
+    pairs, walls = measured_pairs(run_dir)
+    flat = [d for p in pairs for d in p]
+    measured_workers = json.loads((run_dir / "metrics.jsonl").read_text().splitlines()[0])["worker_pids"]
+    n = len(measured_workers)
+    return {"run": str(run_dir), "pairs": len(flat), "pair_s_median": float(np.median(flat)),
+            "pair_s_p90_over_p10": float(np.percentile(flat, 90) / np.percentile(flat, 10)),
+            "measured_workers": n, "driver_overhead_s": driver_overhead_s(pairs, walls, n),
+            "model": [predict(flat, w, k) for k in directions for w in workers]}
+
+
+def markdown(doc: dict[str, Any]) -> str:
+    rows = ["| K | workers | iteration wall (s) | speed-up | utilisation | straggler share |",
+            "|---:|---:|---:|---:|---:|---:|"]
+    for r in doc["model"]:
+        rows.append(f"| {r['directions']} | {r['workers']} | {r['wall_s']:.1f} | {r['speedup']:.1f} | "
+                    f"{r['utilisation']:.2f} | {r['straggler_share']:.2f} |")
+    return "\n".join(rows) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = list(sys.argv[1:] if argv is None else argv)
+    if not args or args[0].startswith("-"):
+        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--json FILE]", file=sys.stderr)
+        return 2
+    try:
+        doc = table(Path(args[0]))
+    except (OSError, ValueError, KeyError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    if "--json" in args:
+        Path(args[args.index("--json") + 1]).write_text(json.dumps(doc, indent=1) + "\n")
+    print(markdown(doc))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
