@@ -301,6 +301,9 @@ class Scenario(_Section):
     """The background traffic's turning shares at the paper's intersection."""
     preload: tuple[float, float] = (180.0, 220.0)
     """[low, high]: the pre-load time t_p ~ U(low, high) of background traffic before the platoon is inserted (s)."""
+    begin: float = Field(0.0, ge=0, le=604_800)
+    """The clock time an episode starts at (s): the pre-load and the platoon's departure count from here, so a
+    network's own route files (a study's demand from 7 a.m. = 25200 s) run as they are; 0 for the paper's."""
     platoon: Platoon = Platoon()
     """The platoon: its size, headway, insertion speed and who is automated."""
     step_length: float = Field(0.1, ge=0.001, le=1)
@@ -587,7 +590,7 @@ class Checkpoint(_Section):
 
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
-HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper"}
+HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:

@@ -222,3 +222,54 @@ def test_the_paper_pattern_keeps_its_theta_and_two_cavs_train(ray_local, tmp_pat
 
     assert state.stats.count == decisions("paper")  # one CAV: one state per decision
     assert shared.stats.count == 2 * decisions("two")
+
+
+def _idm_episode(env: PlatoonEnv, seed: int) -> tuple[dict, int]:
+    env.reset(seed, ego_mode="idm")
+    present = env._sim.vehicle.getIDCount()  # the platoon's lead and the route file's cars on the road
+    done, info = False, {}
+    while not done:
+        _obs, _reward, done, info = env.step(0.0)
+    return info, present
+
+
+def test_begin_runs_a_route_file_at_its_own_clock(tmp_path: Path) -> None:
+    """A study's demand that starts at 7 a.m. (25 200 s) runs with scenario.begin = 25200: its cars depart, the
+    platoon departs at begin + pre-load, and energy and delay are those of the same file shifted by hand to 0."""
+    net = _grid(tmp_path)
+
+    def routes(name: str, start: float) -> str:
+        (tmp_path / name).write_text(
+            f'<routes><route id="r" edges="{" ".join(GRID_ROUTE[:3])}"/>'
+            '<route id="x" edges="bottom1B0 B0B1 B1B2 B2top1"/>'
+            f'<flow id="f" begin="{start:g}" end="{start + 1200:g}" vehsPerHour="400" route="r" departLane="best"/>'
+            f'<flow id="g" begin="{start:g}" end="{start + 1200:g}" vehsPerHour="300" route="x" departLane="best"/>'
+            "</routes>")
+        return str(tmp_path / name)
+
+    base = Config().replace(**{"scenario.network": str(net), "scenario.route": GRID_ROUTE, "mdp.horizon": 300.0})
+    late = base.replace(**{"scenario.route_files": [routes("late.rou.xml", 25200)], "scenario.begin": 25200.0})
+    early = base.replace(**{"scenario.route_files": [routes("early.rou.xml", 0)]})
+    from ars_workers.env_factory import preflight
+    from ars_workers.env_protocol import EnvFactoryError
+
+    with pytest.raises(EnvFactoryError, match=r"no vehicle or flow departs before 520 s.*set scenario.begin to the "
+                                              r"file's clock \(e.g. 25200\)"):
+        preflight(base.replace(**{"scenario.route_files": [str(tmp_path / "late.rou.xml")]}))
+    preflight(late)  # the same file at its own clock passes
+    runs = {}
+    for name, config in (("late", late), ("early", early)):
+        env = PlatoonEnv(config, cache_dir=tmp_path)
+        try:
+            runs[name] = _idm_episode(env, 200_000)
+        finally:
+            env.close()
+    (late_info, late_present), (early_info, early_present) = runs["late"], runs["early"]
+    assert late_present == early_present > 1  # the file's cars are on the road with the platoon
+    assert late_info["preload_s"] == early_info["preload_s"]
+    for a, b in zip(late_info["vehicles"], early_info["vehicles"], strict=True):
+        assert a["scheduled_depart_s"] == pytest.approx(25200.0 + b["scheduled_depart_s"], abs=1e-6)
+        assert b["scheduled_depart_s"] >= early_info["preload_s"]
+        assert a["energy_wh"] == pytest.approx(b["energy_wh"], rel=1e-9)
+        assert a["delay_s"] == pytest.approx(b["delay_s"], abs=1e-6)
+    assert late_info["ended_by"] == early_info["ended_by"] == "crossed"

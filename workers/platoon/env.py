@@ -9,6 +9,7 @@ a = min(ã, a_IDM) every SUMO step (eq. 12–13). Energy, delay, the rewards and
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -168,13 +169,16 @@ class PlatoonEnv:
         if warm:  # the pre-load is slot (seed mod P)'s; what arrives after t_p is still this seed's own
             later = track.background(demand.episode_rngs(seed)[1], until, "bgx")
             arrivals = [a for a in arrivals if a.depart <= preload] + [a for a in later if a.depart > preload]
+        begin = sc.begin  # the episode's clock starts here: the generated demand with it
+        arrivals = [dataclasses.replace(a, depart=a.depart + begin) for a in arrivals] if begin else arrivals
+        preload_end = begin + preload
         self.session.preload(track.files, seed, (preload_seed, preload, *self._context.values()), preload,
-                             [a for a in arrivals if a.depart <= preload], track.add_background)
+                             [a for a in arrivals if a.depart <= preload_end], track.add_background)
         t0 = sim.simulation.getTime()  # a car added now for this time is inserted by the next step, on time
         # arrivals at the platoon's entry due while it enters queue behind it (platoon integrity)
         arrivals = track.hold_back(arrivals, t0, t0 + (self.n + 1) * sc.platoon.headway)
         for a in arrivals:
-            if a.depart > preload:
+            if a.depart > preload_end:
                 track.add_background(a)
         vehicles = [self._insert(i, vid, t0 + i * sc.platoon.headway, ego_mode)
                     for i, vid in enumerate(self.vehicle_ids)]

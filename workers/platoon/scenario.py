@@ -100,7 +100,9 @@ def exit_edge(arm: str) -> str:
 
 
 def scenario_hash(scenario: Scenario) -> str:
-    payload = {"builder": BUILDER_VERSION, "sumo": SUMO_VERSION, "scenario": scenario.model_dump(mode="json")}
+    # scenario.begin is when a run starts on these files, not part of them
+    payload = {"builder": BUILDER_VERSION, "sumo": SUMO_VERSION,
+               "scenario": scenario.model_dump(mode="json", exclude={"begin"})}
     return hashlib.sha256(canonical_json(payload).encode()).hexdigest()[:16]
 
 
@@ -206,7 +208,7 @@ def _generate(scenario: Scenario, out: Path) -> None:
         "approach_length": length,
         "ego_link_indices": list(ego_links),
         "phase_count": 2 * len(APPROACHES),
-        "scenario": scenario.model_dump(mode="json"),
+        "scenario": scenario.model_dump(mode="json", exclude={"begin"}),
     }
     (out / "meta.json").write_text(json.dumps(meta, indent=2))
 
@@ -351,7 +353,8 @@ def preflight(files: ScenarioFiles, sumo_args: list[str]) -> None:
     if "--error-log" in args:
         i = args.index("--error-log")
         del args[i : i + 2]
-    cmd = [str(binary("sumo")), *args, "--end", "1"]
+    begin = float(args[args.index("--begin") + 1]) if "--begin" in args else 0.0  # scenario.begin
+    cmd = [str(binary("sumo")), *args, "--end", repr(begin + 1) if begin else "1"]
     env = dict(os.environ, SUMO_HOME=str(binary("sumo").parents[1]))
     proc = subprocess.run(cmd, capture_output=True, text=True, check=False, env=env, timeout=120)
     if proc.returncode == 0:

@@ -67,6 +67,7 @@ class Simulation:
 
             self.sim = traci
         self.dt = config.scenario.step_length
+        self.begin = config.scenario.begin  # the clock an episode starts at (a network's own demand's)
         self.workdir = _private_workdir()
         self._cleanup = weakref.finalize(self, shutil.rmtree, self.workdir, True)
         self.error_log = self.workdir / "sumo-errors.log"
@@ -90,7 +91,7 @@ class Simulation:
             "--precision", "8",  # only affects printed values, e.g. the battery device's parameters
             "--save-state.precision", "17",  # saved pre-load states replay bit for bit
             "--save-state.rng", "true",
-        ] + self.extra_args
+        ] + (["--begin", repr(self.begin)] if self.begin else []) + self.extra_args
 
     def holds_this(self) -> bool:
         """False when another simulation of this process reloaded libsumo since this one's last load."""
@@ -118,11 +119,11 @@ class Simulation:
             said = scenario_mod.first_error(self.error_log.read_text()) if self.error_log.exists() else ""
             raise scenario_mod.ScenarioError(f"SUMO failed to start on {files.directory}: {said or err}") from None
 
-    def preload(self, files: SumoFiles, seed: int, key: tuple[Any, ...], until: float, arrivals: Iterable[Any],
+    def preload(self, files: SumoFiles, seed: int, key: tuple[Any, ...], seconds: float, arrivals: Iterable[Any],
                 add: Callable[[Any], None]) -> None:
-        """Background traffic (`add` each arrival) up to `until` (t_p). A later episode with the same pre-load
-        `key` restores the state saved by the first instead of simulating it again: bit-identical, because
-        the state keeps 17 digits and it is loaded into a freshly loaded simulation."""
+        """Background traffic (`add` each arrival) for `seconds` (t_p) from the begin time. A later episode with
+        the same pre-load `key` restores the state saved by the first instead of simulating it again:
+        bit-identical, because the state keeps 17 digits and it is loaded into a freshly loaded simulation."""
         sim = self.sim
         self.load(files, seed)
         saved = self._saved_states.get(key)
@@ -131,8 +132,8 @@ class Simulation:
             return
         for a in arrivals:
             add(a)
-        if until > 0:  # simulationStep(0) would still make one step
-            sim.simulationStep(until)
+        if seconds > 0:  # simulationStep(0) would still make one step
+            sim.simulationStep(self.begin + seconds)
         if self.share_preload:
             keep = max(1, self.config.workers.prewarmed_states)
             if len(self._saved_states) >= keep:  # the oldest state file is reused

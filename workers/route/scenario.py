@@ -51,7 +51,8 @@ def _file_digest(path: str) -> str:
 
 def scenario_hash(scenario: Scenario) -> str:
     files = [scenario.network or "", *scenario.additional_files, *scenario.route_files]
-    payload = {"builder": BUILDER_VERSION, "sumo": paper.SUMO_VERSION, "scenario": scenario.model_dump(mode="json"),
+    payload = {"builder": BUILDER_VERSION, "sumo": paper.SUMO_VERSION,
+               "scenario": scenario.model_dump(mode="json", exclude={"begin"}),  # begin: when a run starts on them
                "files": [_file_digest(f) for f in files if f]}  # an edited network is a new scenario
     return hashlib.sha256(canonical_json(payload).encode()).hexdigest()[:16]
 
@@ -89,7 +90,7 @@ def check(scenario: Scenario, mdp: Mdp | None = None) -> None:
     _net, _additional, route_plan, _background = plan(scenario)
     sumo_loads(scenario)
     if mdp is not None:
-        _departs_within(scenario, scenario.preload[1] + mdp.horizon)
+        _departs_within(scenario, scenario.begin + scenario.preload[1] + mdp.horizon)
         try:
             check_cut_delay(mdp, scenario, route_plan.free_flow_time(route_plan.length, scenario.speed_limit))
         except ValueError as err:
@@ -137,10 +138,11 @@ def _departs_within(scenario: Scenario, until_s: float) -> None:
                 first = depart if first is None else min(first, depart)
             element.clear()
     if found and (first is None or first >= until_s):
+        hint = f"set scenario.begin to the file's clock (e.g. {first:g})" if first is not None else "give departures"
         raise paper.ScenarioError(
             f"scenario.route_files: no vehicle or flow departs before {until_s:g} s, the end of the longest "
-            f"episode (pre-load + mdp.horizon; the first departs at {first if first is not None else 'no time'} s); "
-            "shift the file's clock to start near 0")
+            f"episode (scenario.begin + pre-load + mdp.horizon; the first departs at "
+            f"{first if first is not None else 'no time'} s); {hint}")
 
 
 def build(scenario: Scenario, cache_dir: Path | None = None) -> RouteFiles:
@@ -172,6 +174,6 @@ def _generate(scenario: Scenario, out: Path) -> None:
     paper._write_xml(root, out / "routes.rou.xml")
     meta = {
         "net": str(net), "additional": [p.name if p.parent == out else str(p) for p in additional],
-        "plan": route_plan.to_dict(), "flows": flows, "scenario": scenario.model_dump(mode="json"),
+        "plan": route_plan.to_dict(), "flows": flows, "scenario": scenario.model_dump(mode="json", exclude={"begin"}),
     }
     (out / "meta.json").write_text(json.dumps(meta, indent=2))
