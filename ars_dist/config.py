@@ -438,12 +438,28 @@ class Mdp(_Section):
     energy_after_line: float = Field(0.0, ge=0, le=400)
     """Energy is counted from the scheduled departure until the car is this far past the stop line (m); 0: at the line.
     With > 0 the episode also waits for every car to leave its window."""
+    meter_after_line: float = Field(0.0, ge=0, le=400)
+    """Energy and delay are both metered until the car is this far past its last stop line (m): a car that crawls to
+    the line pays for its re-acceleration after it, in time and in energy (delay against V_max over the extra
+    metres). 0: metering ends at the line, the paper's. Excludes energy_after_line, which meters energy only."""
     base_controller: Literal["none", "glosa"] = "none"
     """none: the paper's policy ã = θ·(x − μ)/σ. glosa: a residual policy ã = a_GLOSA + θ·(x − μ)/σ, so θ = 0 drives
     like the GLOSA baseline."""
     energy_unit: Literal["wh", "co2_g"] = "wh"
     """What ω₁ weighs: wh (battery energy of an electric car, fuel energy of a combustion car) or co2_g (tailpipe CO₂;
     electric: the grid factor)."""
+
+    @model_validator(mode="after")
+    def _one_window(self) -> Mdp:
+        if self.meter_after_line > 0 and self.energy_after_line > 0:
+            raise ValueError("meter_after_line and energy_after_line exclude each other (meter_after_line meters "
+                             "energy too)")
+        return self
+
+    @property
+    def window_after_line(self) -> float:
+        """Metres past the last stop line over which energy (and with meter_after_line, delay) is metered."""
+        return self.meter_after_line or self.energy_after_line
 
 
 class Ars(_Section):
@@ -590,7 +606,7 @@ class Checkpoint(_Section):
 
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
-HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0}
+HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:

@@ -251,3 +251,30 @@ def test_a_long_corridor_cut_at_the_horizon_charges_delay_for_every_controller(t
             assert info["delay_per_vehicle_s"] > 0 and total < 0  # was −842.96 s and a return of +1434
     finally:
         env.close()
+
+
+def test_meter_after_line_charges_the_reacceleration_in_delay_and_energy(make_env) -> None:
+    """mdp.meter_after_line: energy and delay metered 100 m past the line. A car that crawls to the line (the
+    policy cruises at 5 m/s) pays for getting back to V_max after it; at free flow it costs no delay. DR still
+    sums to ER."""
+    theta = np.zeros(20)
+    theta[1], theta[12:] = -1.0, 5.0  # ã = 5 − v: cruises at 5 m/s to the line (then IDM drives it)
+    slow = LinearPolicy(theta, np.zeros(20), np.ones(20))
+    out = {}
+    for meter in (0.0, 100.0):
+        for reward in ("episodic", "distributed"):
+            env = make_env(**EMPTY_GREEN, **{"mdp.reward": reward, "mdp.meter_after_line": meter})
+            out[meter, reward] = [_episode(env, 200_001, act) for act in (lambda _o: math.inf, slow)]
+            env.close()
+    for meter in (0.0, 100.0):
+        for (er, info), (dr, _) in zip(out[meter, "episodic"], out[meter, "distributed"], strict=True):
+            assert info["ended_by"] == "crossed" and dr == pytest.approx(er, rel=1e-9)
+    (fast0, slow0), (fast1, slow1) = ([i for _r, i in out[m, "episodic"]] for m in (0.0, 100.0))
+    # near V_max past the line: little more delay (the last of the start's acceleration), more energy
+    fast_extra = fast1["delay_per_vehicle_s"] - fast0["delay_per_vehicle_s"]
+    assert 0.0 <= fast_extra < 0.5 and fast1["energy_per_vehicle_wh"] > fast0["energy_per_vehicle_wh"] + 1.0
+    # from 5 m/s: the re-acceleration after the line is delay the plain window never sees
+    assert slow1["delay_per_vehicle_s"] - slow0["delay_per_vehicle_s"] > fast_extra + 0.5
+    assert slow1["energy_per_vehicle_wh"] > slow0["energy_per_vehicle_wh"] + 1.0
+    with pytest.raises(ConfigError, match=r"^mdp: meter_after_line and energy_after_line exclude each other"):
+        Config().replace(**{"mdp.meter_after_line": 50, "mdp.energy_after_line": 50})

@@ -46,6 +46,8 @@ class VehicleLedger:
     moving: bool = False
     window_closed: bool = False  # past the energy window (mdp.energy_after_line beyond the stop line)
     odometer_at_cross: float = 0.0
+    after_line_s: float = 0.0  # with mdp.meter_after_line: seconds and metres metered past the last stop line
+    after_line_m: float = 0.0
     # per decision step, for the distributed rewards
     step_energy_wh: float = 0.0
     step_co2_g: float = 0.0
@@ -143,6 +145,8 @@ def episode_rows(mdp: Mdp, vehicles: Sequence[VehicleLedger], end: float, lane_l
             # eq. 15 from the scheduled departure (a car that waits to be inserted is delayed by that wait); at a
             # cut with `paper`, the time so far less the whole route's free-flow time (config-checked not to pay)
             delay = cross - veh.scheduled_depart - free_flow + (0.0 if crossed else mdp.incomplete_delay_penalty)
+            # with mdp.meter_after_line, the time past the line against V_max over the metres it covered there
+            delay += veh.after_line_s - veh.after_line_m / vmax
         else:
             # `remaining`: as if it drove the rest at free flow from the cut on, so it is charged its time so far
             # less the free-flow time of only the distance it covered (`last_pos`, free-flow metres) — never

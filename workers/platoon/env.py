@@ -392,7 +392,8 @@ class PlatoonEnv:
         sim = self._sim
         ep = self._current()
         decel_limit = self.config.scenario.idm.decel
-        window = self.config.mdp.energy_after_line
+        window = self.config.mdp.window_after_line
+        meter_delay = self.config.mdp.meter_after_line > 0
         arrived = set(sim.simulation.getArrivedIDList()) if window > 0 else set()
         for veh in ep.vehicles:
             if veh.cross is None and now > veh.scheduled_depart:
@@ -404,7 +405,13 @@ class PlatoonEnv:
                     veh.window_closed = True
                     continue
                 self._meter(veh)
-                if sim.vehicle.getDistance(veh.vid) - veh.odometer_at_cross >= window:
+                past = sim.vehicle.getDistance(veh.vid) - veh.odometer_at_cross
+                if meter_delay:  # its time and distance past the line, for the delay (and DR's steps)
+                    veh.step_time += self.dt
+                    veh.step_distance += past - veh.after_line_m
+                    veh.after_line_s += self.dt
+                    veh.after_line_m = past
+                if past >= window:
                     self._close_window(veh)
                 continue
             if not veh.active:
