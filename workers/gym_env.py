@@ -23,7 +23,8 @@ class PlatoonGymEnv(gym.Env):
         self.config = config or Config()
         if self.config.scenario.platoon.pattern is not None and self.config.scenario.platoon.members().count("C") > 1:
             raise ValueError("scenario.platoon.pattern: the Gymnasium adapter drives one CAV; a platoon with "
-                             f"several ('{self.config.scenario.platoon.pattern}') trains with ars-dist only")
+                             f"several ('{self.config.scenario.platoon.pattern}') is a PettingZoo ParallelEnv: "
+                             "ars_workers.pettingzoo_env.PlatoonParallelEnv")
         self.platoon = PlatoonEnv(self.config)  # on the config's track: intersection, corridor or network
         self.ego_mode = ego_mode
         dim = self.platoon.obs_dim
