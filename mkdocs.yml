@@ -26,6 +26,7 @@ nav:
       - Deep-RL baselines: deep-rl-baselines.md
   - Beyond the paper:
       - Corridors and your own network: scenarios.md
+      - From OpenStreetMap: osm.md
       - Fleets and contexts: fleets-and-contexts.md
       - ARS on any environment: gymnasium.md
   - Operations:
