@@ -631,7 +631,22 @@ def paper_table(path: Path) -> str:
     return "\n".join(lines)
 
 
-KINDS: dict[str, Callable[..., str]] = {"paper": paper_table, "pooling": pooling_table, "headline": headline_table,
+def cluster_model_table(path: Path) -> str:
+    """The cluster model's table (`python -m ars_dist.experiments.cluster_model RUN_DIR --json FILE`): iteration
+    wall, speed-up and utilisation per K and N from one run's measured pair times."""
+    from ars_dist.experiments import cluster_model
+
+    doc = _load(path)
+    return cluster_model.markdown(doc) + (
+        f"\nModel: the pool's dispatch replayed over pairs drawn from the {doc['pairs']} pairs the run measured "
+        f"(median {doc['pair_s_median']:.1f} s, p90/p10 {doc['pair_s_p90_over_p10']:.1f}), 200 draws per cell; "
+        f"straggler share = 1 − utilisation. The driver and Ray added {doc['driver_overhead_s']:.2f} s per "
+        f"iteration at the run's {doc['measured_workers']} workers (measured wall − modelled makespan, median)."
+    )
+
+
+KINDS: dict[str, Callable[..., str]] = {
+    "cluster_model": cluster_model_table, "paper": paper_table, "pooling": pooling_table, "headline": headline_table,
          "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,

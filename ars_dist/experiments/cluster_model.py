@@ -139,7 +139,11 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     if "--json" in args:
-        Path(args[args.index("--json") + 1]).write_text(json.dumps(doc, indent=1) + "\n")
+        from ars_dist.store import provenance
+        from ars_dist.store.run_files import atomic_write_bytes, json_text
+
+        doc["provenance"] = provenance.collect(provenance.command_line(), 0.0, {})
+        atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
     print(markdown(doc))
     return 0
 
