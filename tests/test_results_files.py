@@ -342,10 +342,15 @@ def missing_policies(root: Path) -> dict[str, list[str]]:
         files = [value.split("=", 1)[1] for flag, value in zip(command, command[1:], strict=False)
                  if flag == "--policy"]
         learned = set(doc["controllers"]) - FIXED_CONTROLLERS
-        if "ars" in learned:  # the positional RUN_DIR|POLICY: published beside the eval.json, or named in place
-            target = command[command.index("eval") + 1]
-            files.append(target if target.startswith("results/") else str((doc_path.parent / "policy.npz")
-                                                                          .relative_to(root)))
+        if "ars" in learned:  # the positional RUN_DIR|POLICY: published beside the eval.json, or named in place,
+            target = command[command.index("eval") + 1]  # or a sweep cell's run, published with its sweep
+            cell = re.search(r"([^/]+)/cells/([^/]+)/run/?$", target)
+            if target.startswith("results/"):
+                files.append(target)
+            elif cell is not None:
+                files.append(f"results/{cell[1]}/cells/{cell[2]}/policy.npz")
+            else:
+                files.append(str((doc_path.parent / "policy.npz").relative_to(root)))
         if len(files) < len(learned):
             missing.setdefault(str(doc_path.parent.relative_to(root)), []).append("a controller without a policy file")
         absent = [f for f in files if not (root / f).exists()]
