@@ -260,7 +260,7 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
 
     sweep = REPO / "results" / "table3"
     cells = report.evaluated_at_weights(REPO / "results" / "table3_drl", "ppo-dr", sweep)
-    assert len(cells) == 12  # the committed PPO-DR column: one evaluation per ω of the sweep, two seeds at 6/1
+    assert len(cells) == 13  # the committed PPO-DR column: one evaluation per ω of the sweep, two seeds at 1/6, 6/1
     doc = json.loads((REPO / "results" / "table3_drl" / "ppo-w6-1" / "eval.json").read_text())
     doc["seeds"] = doc["seeds"][1:] + [doc["seeds"][0] + 1000]  # other test seeds: not the same episodes
     (tmp_path / "w6-1").mkdir()
@@ -341,6 +341,9 @@ def missing_policies(root: Path) -> dict[str, list[str]]:
             continue
         files = [value.split("=", 1)[1] for flag, value in zip(command, command[1:], strict=False)
                  if flag == "--policy"]
+        # a policy file the run named outside the repository is published beside the eval.json
+        files = [f if not Path(f).is_absolute() else str((doc_path.parent / Path(f).name).relative_to(root))
+                 for f in files]
         learned = set(doc["controllers"]) - FIXED_CONTROLLERS
         if "ars" in learned:  # the positional RUN_DIR|POLICY: published beside the eval.json, or named in place,
             target = command[command.index("eval") + 1]  # or a sweep cell's run, published with its sweep
