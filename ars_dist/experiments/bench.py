@@ -238,6 +238,8 @@ def measure(config: Config, episodes: int, growth: bool) -> dict[str, Any]:
     from ars_dist.pool import ray_session
 
     platoon = config.workers.runs_platoon
+    if platoon and config.scenario.begin:  # the raw-SUMO side runs its episodes from t = 0
+        raise BadInput(f"scenario.begin: the bench times episodes from t = 0, got {config.scenario.begin:g}")
     if growth and not platoon:
         raise BadInput("--growth measures the platoon env (n, demand); workers.env is " + repr(config.workers.env))
     ray_session.start(None, 2)

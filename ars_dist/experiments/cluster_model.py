@@ -111,8 +111,8 @@ def table(run_dir: Path, workers: Sequence[int] = WORKERS, directions: Sequence[
     """Every (N, K) of the model from one run's measured pairs, and the driver's overhead at the run's N."""
     pairs, walls = measured_pairs(run_dir)
     flat = [d for p in pairs for d in p]
-    measured_workers = json.loads((run_dir / "metrics.jsonl").read_text().splitlines()[0])["worker_pids"]
-    n = len(measured_workers)
+    rows = [json.loads(line) for line in (run_dir / "metrics.jsonl").read_text().splitlines()]
+    n = min(len(row["worker_pids"]) for row in rows)  # a restarted worker adds a PID to its iteration's row
     return {"run": str(run_dir), "pairs": len(flat), "pair_s_median": float(np.median(flat)),
             "pair_s_p90_over_p10": float(np.percentile(flat, 90) / np.percentile(flat, 10)),
             "measured_workers": n, "driver_overhead_s": driver_overhead_s(pairs, walls, n),
