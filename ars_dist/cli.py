@@ -50,6 +50,9 @@ def _train_args(sub: Any) -> None:
     t.add_argument("--resume", type=Path, metavar="RUN_DIR", help="continue a run from its latest intact checkpoint")
     t.add_argument("--force", action="store_true",
                    help="resume even if the config differs from the checkpoint's (the change is recorded in metrics)")
+    t.add_argument("--split-pairs", action="store_true",
+                   help="run each rollout of a pair as its own task, as the pool does by itself when workers outnumber "
+                        "pairs (same θ; to measure what the split costs, see docs/performance.md)")
     _common(t, "set", "workers", "address", "trust", "dry-run")
 
 
@@ -102,6 +105,7 @@ def _report_args(sub: Any) -> None:
     b.add_argument("--config", type=Path, default=Path("configs/quickstart.yaml"))
     _common(b, "set")
     b.add_argument("--episodes", type=int, default=6, help="episodes per side for the per-episode ratios")
+    b.add_argument("--repeats", type=int, default=3, help="interleaved repeats per ratio (median and range; ≥ 1)")
     b.add_argument("--growth", action="store_true", help="also: rollout time vs n and demand, iteration time vs K")
     b.add_argument("--json", type=Path, dest="json_out", metavar="FILE")
 
@@ -141,6 +145,7 @@ def cmd_train(args: argparse.Namespace) -> int:
         return _dry_run(plan.summary())
     train_run.claim(plan)
     pool = start_pool(plan.config, args.workers, args.address)
+    pool.split_pairs = True if args.split_pairs else None
     total = plan.config.ars.iterations
     print(f"training {plan.config.name}: {total} iterations × {2 * plan.config.ars.directions} rollouts on "
           f"{len(pool.actors)} workers → {plan.out}", file=sys.stderr, flush=True)
@@ -212,7 +217,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
     if args.json_out is not None:
         writable_file(args.json_out, "--json")
     _preflight(config)
-    result = bench.measure(config, args.episodes, args.growth)
+    result = bench.measure(config, args.episodes, args.growth, args.repeats)
     _write_json(args.json_out, result)
     print(run_files.json_text(result, indent=1))
     return EXIT_OK

@@ -56,6 +56,38 @@ class PairResult:
 
 
 @dataclass(frozen=True)
+class HalfTask:
+    """One rollout of a pair, θ + sign·νδ_k, run on its own: when workers outnumber pairs, a pair's two
+    rollouts go to two workers and the driver joins them (`pair_from_halves`) into the same PairResult."""
+
+    pair: PairTask
+    sign: int  # +1 or −1
+
+    def describe(self) -> str:
+        return f"{'+' if self.sign > 0 else '−'} rollout of the {self.pair.describe()}"
+
+
+@dataclass(frozen=True)
+class HalfResult:
+    total_return: float  # after ars.reward_shift, as in PairResult
+    steps: int
+    sim_steps: int
+    observations: np.ndarray  # the states visited, for the pair's statistics partial
+    info: EpisodeInfo
+
+
+def pair_from_halves(k: int, plus: HalfResult, minus: HalfResult) -> PairResult:
+    """The pair's result from its two rollouts. The one place a PairResult is built (a worker's run_pair
+    calls it too), so a pair split over two workers gives the same floats as one worker running both."""
+    from ars_dist.algo.running_stats import RunningStats
+
+    stats = RunningStats.from_batch(np.concatenate([plus.observations, minus.observations]))
+    return PairResult(k=k, r_plus=plus.total_return, r_minus=minus.total_return, steps=plus.steps + minus.steps,
+                      sim_steps=plus.sim_steps + minus.sim_steps, stats=stats.to_arrays(), info_plus=plus.info,
+                      info_minus=minus.info)
+
+
+@dataclass(frozen=True)
 class EpisodeTask:
     """One evaluation episode: `controller` drives the ego (a policy file's arrays for another library's)."""
 

@@ -284,33 +284,59 @@ def per_seed_table(path: Path) -> str:
     return "\n".join(lines)
 
 
+def _with_range(doc: dict[str, Any], name: str, fmt: str, scale: float = 1.0, unit: str = "") -> str:
+    """A bench ratio as its median and, when the bench repeated it, its range: `1.12 (1.10–1.15)`."""
+    text = f"{scale * doc[name]:{fmt}}{unit}"
+    summary = doc.get("ranges", {}).get(name)
+    if summary and summary["repeats"] > 1:
+        text += f" ({scale * summary['min']:{fmt}}–{scale * summary['max']:{fmt}}{unit})"
+    return text
+
+
 def bench_table(path: Path) -> str:
-    """`ars-dist bench --json` as the ratio table (measured side by side in one run)."""
+    """`ars-dist bench --json` as the ratio table (measured side by side in one run): each ratio's median
+    over the interleaved repeats and its range."""
     doc = _load(path)
+    loop_what = (f"the iteration's first {doc['traci_loop_pairs']} pairs: a single-process TraCI loop "
+                 f"({doc['traci_loop_s']:.0f} s) / the service on 2 workers ({doc['traci_loop_service_s']:.1f} s)"
+                 if "traci_loop_pairs" in doc else
+                 f"one iteration's rollouts: a single-process TraCI loop ({doc['traci_loop_s']:.0f} s) / the service "
+                 f"on 2 workers ({doc['iteration_rollout_wall_s']['2']:.1f} s)")
+    scaling_goal = "≥ 1.85" if "scaling_1_over_2>=1.85" in doc["goals"] else "–"
     rows = [
-        ("env_over_raw", f"{doc['env_over_raw']:.2f}", "≤ 1.25",
+        ("env_over_raw", _with_range(doc, "env_over_raw", ".2f"), "≤ 1.25",
          f"one env rollout (ego on SUMO's IDM) / the same episode in SUMO alone ({doc['env_steps_per_s']:.0f} vs "
          f"{doc['raw_steps_per_s']:.0f} controlled steps/s)"),
-        ("traci_over_libsumo", f"{doc['traci_over_libsumo']:.1f}", "–",
+        ("traci_over_libsumo", _with_range(doc, "traci_over_libsumo", ".1f"), "–",
          "the env on TraCI / on libsumo, same policy and seeds (results identical: "
          f"{doc['traci_identical_to_libsumo']})"),
-        ("speedup_vs_traci_loop", f"{doc['speedup_vs_traci_loop']:.1f}", "≥ 20",
-         f"one iteration's rollouts: a single-process TraCI loop ({doc['traci_loop_s']:.0f} s) / the service on 2 "
-         f"workers ({doc['iteration_rollout_wall_s']['2']:.1f} s); same returns: {doc['traci_loop_same_returns']}"),
-        ("parallel_efficiency", f"{doc['parallel_efficiency']:.2f}", "≥ 0.90",
-         "Σ worker busy time / (2 × rollout wall time)"),
-        ("scaling_1_over_2", f"{doc['scaling_1_over_2']:.2f}", "–",
-         "rollout wall time of an iteration, 1 worker / 2 workers"),
-        ("driver_overhead", f"{100 * doc['driver_overhead']:.2f} %", "≤ 3 %",
+        ("speedup_vs_traci_loop", _with_range(doc, "speedup_vs_traci_loop", ".1f"), "≥ 20",
+         f"{loop_what}; same returns: {doc['traci_loop_same_returns']}"),
+        ("parallel_efficiency", _with_range(doc, "parallel_efficiency", ".2f"), "≥ 0.90",
+         "Σ worker busy time / (2 × rollout wall time), the same iterations as the scaling"),
+        ("scaling_1_over_2", _with_range(doc, "scaling_1_over_2", ".2f"), scaling_goal,
+         f"rollout wall time of an iteration, 1 worker / 2 workers ({doc['iteration_rollout_wall_s']['1']:.2f} s vs "
+         f"{doc['iteration_rollout_wall_s']['2']:.2f} s)"),
+    ]
+    if "rollout_busy_2_over_1" in doc:
+        rows.append(("rollout_busy_2_over_1", _with_range(doc, "rollout_busy_2_over_1", ".3f"), "–",
+                     "Σ worker busy time with 2 workers / with 1: a rollout's slowdown beside another"))
+    rows += [
+        ("driver_overhead", _with_range(doc, "driver_overhead", ".2f", 100, " %"), "≤ 3 %",
          "share of training-iteration wall time outside the rollouts"),
-        ("logging_cost", f"{100 * doc['logging_cost']:.1f} %", "≤ 10 %",
+        ("logging_cost", _with_range(doc, "logging_cost", ".1f", 100, " %"), "≤ 10 %",
          "iteration wall time with MCAP `all` every iteration vs `none`"),
         ("worker peak RSS", f"{doc['worker_peak_rss_mb']:.0f} MB", "≤ 250 MB",
          "one rollout worker (Ray worker + libsumo)"),
         ("driver peak RSS", f"{doc['driver_peak_rss_mb']:.0f} MB", "–", ""),
     ]
-    lines = ["| ratio | measured | goal | what |", "|---|---:|---:|---|"]
+    repeats = doc.get("repeats", 1)
+    lines = [f"| ratio | measured{' (median, range over ' + str(repeats) + ' repeats)' if repeats > 1 else ''} "
+             "| goal | what |", "|---|---:|---:|---|"]
     lines += [f"| `{name}` | {value} | {goal} | {what} |" for name, value, goal, what in rows]
+    if "process_cpu_share" in doc:
+        lines += ["", "| process (during the 2-worker iterations) | share of the 2 cores |", "|---|---:|"]
+        lines += [f"| {role} | {100 * share:.2f} % |" for role, share in doc["process_cpu_share"].items()]
     return "\n".join(lines)
 
 

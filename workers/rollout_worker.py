@@ -17,9 +17,19 @@ import numpy as np
 
 from ars_dist.algo.mlp_policy import MLPPolicy, MLPSpec
 from ars_dist.algo.policy import LinearPolicy
-from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import BASELINES, CONTROLLERS, Config, from_dict
-from ars_dist.protocol import ConfigHandle, Done, EpisodeInfo, EpisodeTask, PairResult, PairTask, Params
+from ars_dist.protocol import (
+    ConfigHandle,
+    Done,
+    EpisodeInfo,
+    EpisodeTask,
+    HalfResult,
+    HalfTask,
+    PairResult,
+    PairTask,
+    Params,
+    pair_from_halves,
+)
 from ars_workers.env_factory import resolve
 from ars_workers.env_protocol import DrivesBaselines, Env, action_dim
 from ars_workers.rollouts import run_rollout
@@ -76,19 +86,26 @@ class RolloutWorker:
         """θ+νδ_k and θ−νδ_k on the same env seed; returns both returns and the states' partial."""
         start = time.perf_counter()
         config, env = self._context(task.config, task.record)
+        plus = self._rollout(config, env, params, task, +1)
+        minus = self._rollout(config, env, params, task, -1)  # reuses the pre-load the + rollout saved
+        return self._done(pair_from_halves(task.k, plus, minus), start)
+
+    def run_half(self, params: Params, task: HalfTask) -> Done[HalfResult]:
+        """One rollout of a pair (the pool splits pairs when workers outnumber them)."""
+        start = time.perf_counter()
+        config, env = self._context(task.pair.config, task.pair.record)
+        return self._done(self._rollout(config, env, params, task.pair, task.sign), start)
+
+    @staticmethod
+    def _rollout(config: Config, env: Env, params: Params, task: PairTask, sign: int) -> HalfResult:
         theta, mean, std = params
-        delta = np.asarray(task.delta)
-        nu = config.ars.noise
-        plus = run_rollout(env, task.env_seed, LinearPolicy(theta + nu * delta, mean, std))
-        minus = run_rollout(env, task.env_seed, LinearPolicy(theta - nu * delta, mean, std))
-        stats = RunningStats.from_batch(np.concatenate([plus.observations, minus.observations]))
+        # sign·ν·δ is exactly ±(ν·δ), so θ − νδ comes out as it always did
+        rollout = run_rollout(env, task.env_seed, LinearPolicy(theta + sign * config.ars.noise * np.asarray(task.delta),
+                                                               mean, std))
         shift = config.ars.reward_shift  # Σ (r_t − shift) = R − shift·T; evaluations keep the env's R
-        r_plus = plus.total_return - shift * plus.steps if shift else plus.total_return
-        r_minus = minus.total_return - shift * minus.steps if shift else minus.total_return
-        return self._done(PairResult(
-            k=task.k, r_plus=r_plus, r_minus=r_minus, steps=plus.steps + minus.steps,
-            sim_steps=plus.info.get("sumo_steps", plus.steps) + minus.info.get("sumo_steps", minus.steps),
-            stats=stats.to_arrays(), info_plus=plus.info, info_minus=minus.info), start)
+        total = rollout.total_return - shift * rollout.steps if shift else rollout.total_return
+        return HalfResult(total, rollout.steps, rollout.info.get("sumo_steps", rollout.steps), rollout.observations,
+                          rollout.info)
 
     def run_episode(self, params: Params | None, task: EpisodeTask) -> Done[EpisodeInfo]:
         """One evaluation episode; never touches the observation statistics."""

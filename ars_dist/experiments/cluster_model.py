@@ -1,12 +1,14 @@
 """A model of one ARS iteration on N workers, to say how many workers are worth having for a given K.
 
-An iteration's K rollout pairs go out as the pool sends them (`pool.worker_pool`): every worker is topped up
-round-robin to TASKS_IN_FLIGHT_PER_WORKER tasks, runs its own queue in order, and is topped up again
-each time it finishes one. `dispatch` replays that order event by event over given pair durations; the
+An iteration's K rollout pairs go out as the pool sends them (`pool.worker_pool`): each idle worker gets the
+next task, and each busy one a second queued behind it while at least PREFETCH_WHILE_WAITING_PER_WORKER tasks
+per worker still wait; a worker runs its own queue in order and is topped up again each time it finishes one.
+`dispatch` replays that order event by event over given pair durations; the
 iteration ends with its slowest worker. `predict` draws K pair durations from those a real run measured
 (`metrics.jsonl`'s `pair_busy_s`) for each N and K. Pure Python: no Ray, no SUMO.
 
-`python -m ars_dist.experiments.cluster_model RUN_DIR [--json FILE]` prints the table for a run.
+`python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE]` prints the table for
+a run (and, from a run whose pairs were split, what splitting buys when workers outnumber pairs).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist.pool.worker_pool import TASKS_IN_FLIGHT_PER_WORKER
+from ars_dist.pool.worker_pool import PREFETCH_WHILE_WAITING_PER_WORKER, TASKS_IN_FLIGHT_PER_WORKER
 
 WORKERS = (1, 2, 8, 32, 128, 512)
 DIRECTIONS = (8, 32, 128, 230)
@@ -40,32 +42,42 @@ class Schedule:
         return sum(self.busy_s) / (len(self.busy_s) * self.wall_s) if self.wall_s > 0 else 1.0
 
 
-def dispatch(durations: Sequence[float], workers: int, depth: int = TASKS_IN_FLIGHT_PER_WORKER) -> Schedule:
-    """The pool's dispatch of tasks with these durations (in task order) on `workers` workers."""
+def dispatch(durations: Sequence[float], workers: int, depth: int = TASKS_IN_FLIGHT_PER_WORKER,
+             prefetch_while: float = PREFETCH_WHILE_WAITING_PER_WORKER) -> Schedule:
+    """The pool's dispatch of tasks with these durations (in task order) on `workers` workers. `depth` 1 is a
+    plain pull (no task queued behind a running one); `prefetch_while` 0 queues a second one always."""
     waiting = deque(range(len(durations)))
     queues: list[deque[int]] = [deque() for _ in range(workers)]
 
-    def top_up() -> None:  # WorkerPool's submit: `depth` round-robin passes over the workers
-        for _ in range(depth):
-            for queue in queues:
-                if waiting and len(queue) < depth:
-                    queue.append(waiting.popleft())
+    def top_up() -> None:  # WorkerPool's submit: idle workers first, then one more while enough wait
+        for queue in queues:
+            if waiting and not queue:
+                queue.append(waiting.popleft())
+        for queue in queues:
+            if waiting and len(waiting) >= prefetch_while * workers and len(queue) < depth:
+                queue.append(waiting.popleft())
 
-    top_up()
     busy = [0.0] * workers
     running: list[tuple[float, int, int]] = []  # (finish time, task, worker): ties go to the earlier task
-    for w, queue in enumerate(queues):
-        if queue:
-            heapq.heappush(running, (float(durations[queue[0]]), queue[0], w))
+    started = [False] * workers  # whether the head of a worker's queue is running
+
+    def start_heads(now: float) -> None:
+        for w, queue in enumerate(queues):
+            if queue and not started[w]:
+                started[w] = True
+                heapq.heappush(running, (now + float(durations[queue[0]]), queue[0], w))
+
+    top_up()
+    start_heads(0.0)
     wall = 0.0
     while running:
         finish, task, w = heapq.heappop(running)
         queues[w].popleft()
+        started[w] = False
         busy[w] += float(durations[task])
         wall = max(wall, finish)
         top_up()
-        if queues[w]:  # its next queued task starts as this one ends
-            heapq.heappush(running, (finish + float(durations[queues[w][0]]), queues[w][0], w))
+        start_heads(finish)  # its next queued task starts as this one ends; an idle worker starts its new one
     return Schedule(wall, tuple(busy))
 
 
@@ -88,54 +100,88 @@ def driver_overhead_s(pairs: list[list[float]], walls: list[float], workers: int
     return float(np.median([w - dispatch(p, workers).wall_s for p, w in zip(pairs, walls, strict=True)]))
 
 
+def measured_rollouts(run_dir: Path) -> list[float]:
+    """Every rollout's busy time of a run whose pairs were split (pool.split_pairs), each paying its own
+    pre-load: what a pair's two halves cost on two workers."""
+    rows = [json.loads(line) for line in (run_dir / "metrics.jsonl").read_text().splitlines()]
+    halves = [float(x) for row in rows for x in (row.get("rollout_busy_s") or [])]
+    if not halves:
+        raise ValueError(f"{run_dir / 'metrics.jsonl'} has no rollout_busy_s (a run whose pairs were not split)")
+    return halves
+
+
 def predict(durations: Sequence[float], workers: int, directions: int, draws: int = 200,
-            seed: int = 0) -> dict[str, float]:
+            seed: int = 0, halves: Sequence[float] | None = None) -> dict[str, float]:
     """Mean over `draws` iterations of K pairs drawn (with replacement) from measured `durations`: the
     makespan, the utilisation, the speed-up over one worker, and the straggler share of the wall (idle
-    workers waiting for the iteration's last pairs)."""
+    workers waiting for the iteration's last pairs). With `halves` (rollout times of a split run) and more
+    workers than pairs, the pool splits the pairs: 2K rollouts drawn from `halves` are dispatched instead,
+    and the speed-up stays relative to one worker running the K unsplit pairs."""
     rng = np.random.default_rng(seed)
     pool = np.asarray(durations, dtype=float)
-    walls, utils, speedups = [], [], []
+    split = halves is not None and workers > directions
+    walls, utils, speedups, always = [], [], [], []
     for _ in range(draws):
         sample = rng.choice(pool, size=directions, replace=True)
-        schedule = dispatch(sample.tolist(), workers)
+        tasks = rng.choice(np.asarray(halves, dtype=float), size=2 * directions) if split else sample
+        schedule = dispatch(tasks.tolist(), workers)
+        always.append(dispatch(tasks.tolist(), workers, prefetch_while=0).wall_s)  # before the hold-back
         walls.append(schedule.wall_s)
         utils.append(schedule.utilisation)
         speedups.append(float(sample.sum()) / schedule.wall_s)
-    return {"workers": workers, "directions": directions, "wall_s": float(np.mean(walls)),
+    return {"workers": workers, "directions": directions, "split": split, "wall_s": float(np.mean(walls)),
+            "wall_always_queued_s": float(np.mean(always)),
             "utilisation": float(np.mean(utils)), "speedup": float(np.mean(speedups)),
             "straggler_share": 1.0 - float(np.mean(utils))}
 
 
-def table(run_dir: Path, workers: Sequence[int] = WORKERS, directions: Sequence[int] = DIRECTIONS) -> dict[str, Any]:
-    """Every (N, K) of the model from one run's measured pairs, and the driver's overhead at the run's N."""
+def table(run_dir: Path, workers: Sequence[int] = WORKERS, directions: Sequence[int] = DIRECTIONS,
+          split_dir: Path | None = None) -> dict[str, Any]:
+    """Every (N, K) of the model from one run's measured pairs, and the driver's overhead at the run's N;
+    with `split_dir` (a run of the same config whose pairs were split), also every N > K with split pairs."""
     pairs, walls = measured_pairs(run_dir)
     flat = [d for p in pairs for d in p]
     rows = [json.loads(line) for line in (run_dir / "metrics.jsonl").read_text().splitlines()]
     n = min(len(row["worker_pids"]) for row in rows)  # a restarted worker adds a PID to its iteration's row
-    return {"run": str(run_dir), "pairs": len(flat), "pair_s_median": float(np.median(flat)),
-            "pair_s_p90_over_p10": float(np.percentile(flat, 90) / np.percentile(flat, 10)),
-            "measured_workers": n, "driver_overhead_s": driver_overhead_s(pairs, walls, n),
-            "model": [predict(flat, w, k) for k in directions for w in workers]}
+    doc = {"run": str(run_dir), "pairs": len(flat), "pair_s_median": float(np.median(flat)),
+           "pair_s_p90_over_p10": float(np.percentile(flat, 90) / np.percentile(flat, 10)),
+           "measured_workers": n, "driver_overhead_s": driver_overhead_s(pairs, walls, n),
+           "model": [predict(flat, w, k) for k in directions for w in workers]}
+    if split_dir is not None:
+        halves = measured_rollouts(split_dir)
+        doc.update(split_run=str(split_dir), rollouts=len(halves), rollout_s_median=float(np.median(halves)),
+                   model_split=[predict(flat, w, k, halves=halves) for k in directions for w in workers if w > k])
+    return doc
 
 
 def markdown(doc: dict[str, Any]) -> str:
-    rows = ["| K | workers | iteration wall (s) | speed-up | utilisation | straggler share |",
-            "|---:|---:|---:|---:|---:|---:|"]
+    split = {(r["directions"], r["workers"]): r for r in doc.get("model_split", [])}
+    head = "| K | workers | iteration wall (s) | speed-up | utilisation | straggler share | wall, 2 always queued (s) |"
+    rule = "|---:|---:|---:|---:|---:|---:|---:|"
+    if split:
+        head += " split pairs: wall (s) | speed-up |"
+        rule += "---:|---:|"
+    rows = [head, rule]
     for r in doc["model"]:
-        rows.append(f"| {r['directions']} | {r['workers']} | {r['wall_s']:.1f} | {r['speedup']:.1f} | "
-                    f"{r['utilisation']:.2f} | {r['straggler_share']:.2f} |")
+        line = (f"| {r['directions']} | {r['workers']} | {r['wall_s']:.1f} | {r['speedup']:.1f} | "
+                f"{r['utilisation']:.2f} | {r['straggler_share']:.2f} | {r['wall_always_queued_s']:.1f} |")
+        if split:
+            s = split.get((r["directions"], r["workers"]))
+            line += f" {s['wall_s']:.1f} | {s['speedup']:.1f} |" if s else " – | – |"
+        rows.append(line)
     return "\n".join(rows) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args or args[0].startswith("-"):
-        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--json FILE]", file=sys.stderr)
+        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE]",
+              file=sys.stderr)
         return 2
     try:
-        doc = table(Path(args[0]))
-    except (OSError, ValueError, KeyError) as err:
+        split = Path(args[args.index("--split") + 1]) if "--split" in args else None
+        doc = table(Path(args[0]), split_dir=split)
+    except (OSError, ValueError, KeyError, IndexError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
     if "--json" in args:

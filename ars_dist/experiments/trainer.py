@@ -20,8 +20,8 @@ from ars_dist.algo.policy import theta_shape
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config
 from ars_dist.experiments import evaluation
-from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.protocol import ConfigHandle, PairResult, PairTask
+from ars_dist.pool.worker_pool import MapStats, WorkerPool
+from ars_dist.protocol import ConfigHandle, HalfTask, PairResult, PairTask, pair_from_halves
 from ars_dist.store import checkpoints, rollout_log
 from ars_dist.store.run_files import PolicySnapshot, RunDir
 
@@ -68,6 +68,22 @@ def pair_tasks(config: Config, handle: ConfigHandle | None, j: int, deltas: np.n
             for k in range(config.ars.directions)]
 
 
+def _run_pairs(pool: WorkerPool, params_ref: Any, tasks: list[PairTask]
+               ) -> tuple[list[PairResult], MapStats, list[float | None]]:
+    """The pairs' results in k order, the map's accounting and each pair's busy time. When workers outnumber
+    pairs, each rollout is its own task (a pair's two on two workers, the iteration's wall its longest
+    rollout rather than its longest pair) and the driver joins them: the same PairResult either way."""
+    if not pool.splits_pairs(len(tasks)):
+        results, stats = pool.map("run_pair", params_ref, tasks)
+        return results, stats, list(stats.task_busy_s)
+    halves, stats = pool.map("run_half", params_ref, [HalfTask(t, sign) for t in tasks for sign in (+1, -1)])
+    busy = stats.task_busy_s
+    pair_busy: list[float | None] = []
+    for plus, minus in zip(busy[0::2], busy[1::2], strict=True):
+        pair_busy.append(None if plus is None or minus is None else plus + minus)
+    return [pair_from_halves(t.k, halves[2 * i], halves[2 * i + 1]) for i, t in enumerate(tasks)], stats, pair_busy
+
+
 def run_iteration(
     pool: WorkerPool, config: Config, state: TrainState
 ) -> tuple[TrainState, dict[str, Any], list[PairResult]]:
@@ -84,8 +100,7 @@ def run_iteration(
     record = rollout_log.wants_steps(config, j + 1, "train")
     # tasks name their config: a sweep's trainings share the actors
     tasks = pair_tasks(config, pool.register(config), j, deltas, record)
-    results: list[PairResult]
-    results, map_stats = pool.map("run_pair", params_ref, tasks)
+    results, map_stats, pair_busy = _run_pairs(pool, params_ref, tasks)
     r_plus = np.array([r.r_plus for r in results])
     r_minus = np.array([r.r_minus for r in results])
     update = ars.ars_step(state.theta, deltas, r_plus, r_minus, cfg.top_directions, cfg.step_size)
@@ -108,7 +123,10 @@ def run_iteration(
         "sigma_r": update.sigma_r,
         "delta_theta_norm": update.step_norm,
         "worker_busy_s": map_stats.busy_s,
-        "pair_busy_s": map_stats.task_busy_s,  # per direction k: what the cluster model (cluster_model) replays
+        "pair_busy_s": pair_busy,  # per direction k: what the cluster model (cluster_model) replays
+        "pairs_split": len(map_stats.task_busy_s) > len(tasks),
+        # split pairs: each rollout's busy time (2k: θ + νδ_k, 2k + 1: θ − νδ_k), what the model splits by
+        "rollout_busy_s": map_stats.task_busy_s if len(map_stats.task_busy_s) > len(tasks) else None,
         "obs_count": stats.count,
         "task_retries": map_stats.retries,
         "worker_restarts": map_stats.restarts,

@@ -20,8 +20,11 @@ from ars_dist.protocol import ConfigHandle, Done
 
 log = logging.getLogger(__name__)
 
-# Two tasks queued per actor, so a worker finishing one starts the next without a driver round trip.
+# Two tasks queued per actor, so a worker finishing one starts the next without a driver round trip, but
+# only while at least PREFETCH_WHILE_WAITING_PER_WORKER × workers tasks still wait: near a map's end a task
+# queued behind a long one would wait while another worker idles (the straggler the cluster model measures).
 TASKS_IN_FLIGHT_PER_WORKER = 2
+PREFETCH_WHILE_WAITING_PER_WORKER = 2
 _POLL_S = 1.0
 
 
@@ -88,11 +91,11 @@ class _Dispatch:
     """The state of one map: tasks waiting, tasks running on each actor, results back. The pool's loop
     is `submit → collect → reap_timeouts` until `finished`; `fail` re-queues a task or gives up."""
 
-    def __init__(self, pool: WorkerPool, method: str, shared: Any, tasks: Sequence[Any]):
+    def __init__(self, pool: WorkerPool, method: str, shared: Any, tasks: Sequence[Any], width: int):
         self.pool, self.method, self.shared, self.tasks = pool, method, shared, tasks
         self.cfg = pool.config.workers
         self.waiting: deque[tuple[int, int]] = deque((i, 1) for i in range(len(tasks)))  # (index, attempt)
-        self.slots = [_Slot(h) for h in pool._health]
+        self.slots = [_Slot(h) for h in pool._health[:width]]
         self.running: dict[Any, _Slot] = {}  # ref → the slot it runs on
         self.results: list[Any] = [None] * len(tasks)
         self.done = 0
@@ -104,16 +107,24 @@ class _Dispatch:
         return self.done == len(self.tasks)
 
     def submit(self) -> None:
-        """Top every healthy actor up to TASKS_IN_FLIGHT_PER_WORKER, round-robin."""
-        for _ in range(TASKS_IN_FLIGHT_PER_WORKER):
-            for slot in self.slots:
-                if self.waiting and slot.health.ping is None and len(slot.inflight) < TASKS_IN_FLIGHT_PER_WORKER:
-                    index, attempt = self.waiting.popleft()
-                    ref = getattr(slot.actor, self.method).remote(self.shared, self.tasks[index])
-                    if not slot.inflight:
-                        slot.head_since = time.monotonic()
-                    slot.inflight.append(_InFlight(ref, index, attempt, slot.health.generation))
-                    self.running[ref] = slot
+        """Every idle healthy actor gets the next task; then each gets a second, queued behind its running
+        one, while at least PREFETCH_WHILE_WAITING_PER_WORKER tasks per actor still wait."""
+        live = [slot for slot in self.slots if slot.health.ping is None]
+        for slot in live:
+            if self.waiting and not slot.inflight:
+                self._send(slot)
+        for slot in live:
+            if (self.waiting and len(self.waiting) >= PREFETCH_WHILE_WAITING_PER_WORKER * len(live)
+                    and len(slot.inflight) < TASKS_IN_FLIGHT_PER_WORKER):
+                self._send(slot)
+
+    def _send(self, slot: _Slot) -> None:
+        index, attempt = self.waiting.popleft()
+        ref = getattr(slot.actor, self.method).remote(self.shared, self.tasks[index])
+        if not slot.inflight:
+            slot.head_since = time.monotonic()
+        slot.inflight.append(_InFlight(ref, index, attempt, slot.health.generation))
+        self.running[ref] = slot
 
     def wait_for_a_worker(self) -> None:
         """Every worker is restarting: wait for one to answer, up to workers.task_timeout."""
@@ -206,6 +217,12 @@ class WorkerPool:
         self._health = [_Health(a) for a in self.actors]
         self._lock = threading.Lock()
         self._configs: dict[str, ConfigHandle] = {}
+        self.split_pairs: bool | None = None  # None: split a map's pairs into rollouts when workers outnumber them
+
+    def splits_pairs(self, pairs: int) -> bool:
+        """Whether an iteration of `pairs` pairs runs each rollout as its own task (see trainer._run_pairs):
+        only when workers would otherwise idle, since the split loses the pair's shared pre-load."""
+        return self.split_pairs if self.split_pairs is not None else len(self.actors) > pairs
 
     def register(self, config: Config) -> ConfigHandle:
         """The handle tasks name `config` by: put in Ray's object store once per pool."""
@@ -238,11 +255,13 @@ class WorkerPool:
 
         return [d["pid"] for d in ray.get([a.describe.remote() for a in self.actors])]
 
-    def map(self, method: str, shared: Any, tasks: Sequence[Any]) -> tuple[list[Any], MapStats]:
+    def map(self, method: str, shared: Any, tasks: Sequence[Any],
+            width: int | None = None) -> tuple[list[Any], MapStats]:
         """Run `actor.method(shared, task)` for every task (each answers a `Done`); the results in task
-        order. A task with a `describe()` is named by it in warnings and errors."""
+        order. A task with a `describe()` is named by it in warnings and errors. `width`: use only the
+        first that many actors (the bench times 1 and 2 workers on one pool, interleaved)."""
         start = time.perf_counter()
-        run = _Dispatch(self, method, shared, tasks)
+        run = _Dispatch(self, method, shared, tasks, len(self.actors) if width is None else width)
         while not run.finished:
             for health in self._health:
                 self._check_ping(health)
