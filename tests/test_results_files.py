@@ -23,6 +23,7 @@ README = REPO / "README.md"
 PAGES = [README, *sorted((REPO / "docs").glob("*.md"))]  # the README and the documentation site's pages
 BLOCKS = [(k, p, t, page.relative_to(REPO).as_posix()) for page in PAGES for k, p, t in results_tables.blocks(page)]
 DRL_MODULES = ("ars_workers.examples.drl_baseline", "workers.drl_baseline")
+ANALYSIS_MODULES = ("ars_dist.experiments.cluster_model", "ars_dist.experiments.time_to_policy")
 
 
 def _provenances(sweeps: bool = True) -> list[Path]:
@@ -76,6 +77,8 @@ def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     if prov["command"][:2] == ["python", "-m"] and prov["command"][2] in DRL_MODULES:
         from_dict(doc["config"])
         assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
+        return
+    if prov["command"][:3] in (["python", "-m", m] for m in ANALYSIS_MODULES):  # a document computed from a run
         return
     assert prov["command"][0] == "ars-dist"
     if "controllers" not in doc:  # a bench document: its config is the one named on its command line

@@ -657,22 +657,41 @@ def paper_table(path: Path) -> str:
     return "\n".join(lines)
 
 
+def time_to_policy_table(*paths: Path) -> str:
+    """`python -m ars_dist.experiments.time_to_policy RUN --json FILE` documents, one row each: the wall to
+    the final θ and to 95 % of the way from the first evaluated validation return to the final one."""
+    lines = ["| run | iterations | wall to final θ (s) | evaluations | 95 % of the way at iteration | wall to it (s) "
+             "| final validation return | θ sha256 |", "|---|---:|---:|---:|---:|---:|---:|---|"]
+    for path in paths:
+        d = _load(path)
+        lines.append(f"| {d['label']} | {d['iterations']} | {d['wall_to_final_theta_s']:.0f} | {d['evaluations']} | "
+                     f"{d['iteration_reaching_target']} | {d['wall_to_target_s']:.0f} | {d['final_eval_return']:.1f} | "
+                     f"`{d.get('theta_sha256', '–')[:12]}` |")
+    return "\n".join(lines)
+
+
 def cluster_model_table(path: Path) -> str:
     """The cluster model's table (`python -m ars_dist.experiments.cluster_model RUN_DIR --json FILE`): iteration
     wall, speed-up and utilisation per K and N from one run's measured pair times."""
     from ars_dist.experiments import cluster_model
 
     doc = _load(path)
+    split = (f" Split pairs: {doc['rollouts']} rollouts of a run of the same config whose pairs were split "
+             f"(median {doc['rollout_s_median']:.2f} s, each with its own pre-load), drawn 2K at a time, for every "
+             "N > K (where the pool splits)." if "model_split" in doc else "")
     return cluster_model.markdown(doc) + (
         f"\nModel: the pool's dispatch replayed over pairs drawn from the {doc['pairs']} pairs the run measured "
         f"(median {doc['pair_s_median']:.1f} s, p90/p10 {doc['pair_s_p90_over_p10']:.1f}), 200 draws per cell; "
-        f"straggler share = 1 − utilisation. The driver and Ray added {doc['driver_overhead_s']:.2f} s per "
-        f"iteration at the run's {doc['measured_workers']} workers (measured wall − modelled makespan, median)."
+        f"straggler share = 1 − utilisation; the last column is the same draws dispatched as the pool did before "
+        f"the hold-back (a second task always queued).{split} The driver and Ray added "
+        f"{doc['driver_overhead_s']:.2f} s per iteration at the run's {doc['measured_workers']} workers (measured "
+        "wall − modelled makespan, median)."
     )
 
 
 KINDS: dict[str, Callable[..., str]] = {
-    "cluster_model": cluster_model_table, "paper": paper_table, "pooling": pooling_table, "headline": headline_table,
+    "cluster_model": cluster_model_table, "time_to_policy": time_to_policy_table,
+    "paper": paper_table, "pooling": pooling_table, "headline": headline_table,
          "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,

@@ -188,7 +188,7 @@ def main(argv: list[str] | None = None) -> int:
         from ars_dist.store import provenance
         from ars_dist.store.run_files import atomic_write_bytes, json_text
 
-        doc["provenance"] = provenance.collect(provenance.command_line(), 0.0, {})
+        doc["provenance"] = provenance.collect(["python", "-m", "ars_dist.experiments.cluster_model", *args], 0.0, {})
         atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
     print(markdown(doc))
     return 0

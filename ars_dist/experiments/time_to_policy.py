@@ -2,7 +2,7 @@
 until a validation evaluation first came within 5 % of the final one's distance from the first evaluation
 (95 % of the way from the first evaluated return to the final). Resolution: the run's `eval.every`.
 
-`python -m ars_dist.experiments.time_to_policy RUN_DIR [--json FILE]`
+`python -m ars_dist.experiments.time_to_policy RUN_DIR [--label TEXT] [--json FILE]`
 """
 
 from __future__ import annotations
@@ -37,12 +37,18 @@ def summarise(rows: list[dict[str, Any]], share: float = SHARE) -> dict[str, Any
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args or args[0].startswith("-"):
-        print("usage: python -m ars_dist.experiments.time_to_policy RUN_DIR [--json FILE]", file=sys.stderr)
+        print("usage: python -m ars_dist.experiments.time_to_policy RUN_DIR [--label TEXT] [--json FILE]",
+              file=sys.stderr)
         return 2
     path = Path(args[0]) / "metrics.jsonl"
     try:
         doc = summarise([json.loads(line) for line in path.read_text().splitlines()])
-    except (OSError, ValueError, KeyError) as err:
+        if (Path(args[0]) / "policy.npz").is_file():  # which θ this is the time to
+            from ars_dist.store.snapshots import inspect
+
+            doc["theta_sha256"] = inspect(Path(args[0]))["theta_sha256"]
+        doc["label"] = args[args.index("--label") + 1] if "--label" in args else Path(args[0]).name
+    except (OSError, ValueError, KeyError, IndexError) as err:
         print(f"error: {path}: {err}", file=sys.stderr)
         return 2
     if "--json" in args:
@@ -50,7 +56,7 @@ def main(argv: list[str] | None = None) -> int:
         from ars_dist.store.run_files import atomic_write_bytes, json_text
 
         doc["run"] = args[0]
-        doc["provenance"] = provenance.collect(provenance.command_line(), 0.0, {})
+        doc["provenance"] = provenance.collect(["python", "-m", "ars_dist.experiments.time_to_policy", *args], 0.0, {})
         atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
     print(json.dumps(doc, indent=1))
     return 0
