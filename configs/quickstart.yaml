@@ -1,5 +1,6 @@
 # Quickstart: the paper's 1+3 platoon at ω1/ω2 = 6/1 with a small ARS budget that trains on 2 cores
-# in about 4 minutes. K = 8, b = 4, α = 0.05 chosen from the tuning runs in the README (ARS section).
+# in about 11 minutes (docs/performance.md, Time to a policy). K = 8, b = 4, α = 0.05 chosen from the tuning
+# runs in the README (ARS section).
 name: quickstart
 seed: 0
 scenario:

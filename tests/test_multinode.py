@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 
 from ars_dist.config import load
+from ars_dist.experiments import cluster_model
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store.run_files import RunDir, theta_sha256
@@ -136,6 +137,11 @@ def test_two_node_job_matches_local_and_survives_losing_a_node(ray_local, two_no
     assert summary["theta_sha256"] == expected3
     rows = [json.loads(line) for line in (tmp_path / "job" / "metrics.jsonl").read_text().splitlines()]
     assert all(len(r["node_ids"]) == 2 for r in rows)  # every iteration's rollouts ran on both nodes
+    # the cluster model (issue 36) replays the pool's dispatch over the job's own pair times: across two
+    # nodes it reproduces each iteration's measured rollout wall within 15 %, as on one machine
+    pairs, walls = cluster_model.measured_pairs(tmp_path / "job")
+    for measured, wall in zip(pairs, walls, strict=True):
+        assert cluster_model.dispatch(measured, 2).wall_s == pytest.approx(wall, rel=0.15)
 
     # What `ray submit cluster/….yaml cluster/submit_train.py -- …` runs on the head node
     sets = [x for k, v in {**SMALL, "ars.iterations": 3}.items() for x in ("--set", f"{k}={v}")]

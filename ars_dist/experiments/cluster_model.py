@@ -3,12 +3,13 @@
 An iteration's K rollout pairs go out as the pool sends them (`pool.worker_pool`): each idle worker gets the
 next task, and each busy one a second queued behind it while at least PREFETCH_WHILE_WAITING_PER_WORKER tasks
 per worker still wait; a worker runs its own queue in order and is topped up again each time it finishes one.
-`dispatch` replays that order event by event over given pair durations; the
-iteration ends with its slowest worker. `predict` draws K pair durations from those a real run measured
-(`metrics.jsonl`'s `pair_busy_s`) for each N and K. Pure Python: no Ray, no SUMO.
+`dispatch` replays that order event by event over given pair durations; the iteration ends with its slowest
+worker. `predict` draws K pair durations from those a real run measured (`metrics.jsonl`'s `pair_busy_s`) for
+each N and K; with more workers than pairs the pool splits them, and `predict` then draws 2K rollouts from a
+split run (`rollout_busy_s`). Pure Python: no Ray, no SUMO.
 
-`python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE]` prints the table for
-a run (and, from a run whose pairs were split, what splitting buys when workers outnumber pairs).
+`python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE] [--figure PNG]`
+prints the table for a run (and, from a run whose pairs were split, what splitting buys).
 """
 
 from __future__ import annotations
@@ -172,11 +173,37 @@ def markdown(doc: dict[str, Any]) -> str:
     return "\n".join(rows) + "\n"
 
 
+def figure(doc: dict[str, Any], path: Path) -> None:
+    """"How many workers for a given K": the modelled speed-up against N, one line per K (dashed: split
+    pairs where workers outnumber them), beside the ideal N."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    workers = sorted({r["workers"] for r in doc["model"]})
+    ax.plot(workers, workers, color="0.8", lw=1, label="ideal (N)")
+    split = {(r["directions"], r["workers"]): r for r in doc.get("model_split", [])}
+    for k in sorted({r["directions"] for r in doc["model"]}):
+        rows = [r for r in doc["model"] if r["directions"] == k]
+        line, = ax.plot([r["workers"] for r in rows], [r["speedup"] for r in rows], marker="o", label=f"K = {k}")
+        with_split = [(r["workers"], split.get((k, r["workers"]), r)["speedup"]) for r in rows]
+        if any((k, r["workers"]) in split for r in rows):
+            ax.plot(*zip(*with_split, strict=True), ls="--", color=line.get_color())
+    ax.set(xscale="log", yscale="log", xlabel="workers N", ylabel="speed-up over 1 worker",
+           title="How many workers for a given K (dashed: pairs split when N > K)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = list(sys.argv[1:] if argv is None else argv)
     if not args or args[0].startswith("-"):
-        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE]",
-              file=sys.stderr)
+        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE] "
+              "[--figure PNG]", file=sys.stderr)
         return 2
     try:
         split = Path(args[args.index("--split") + 1]) if "--split" in args else None
@@ -190,6 +217,8 @@ def main(argv: list[str] | None = None) -> int:
 
         doc["provenance"] = provenance.collect(["python", "-m", "ars_dist.experiments.cluster_model", *args], 0.0, {})
         atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
+    if "--figure" in args:
+        figure(doc, Path(args[args.index("--figure") + 1]))
     print(markdown(doc))
     return 0
 
