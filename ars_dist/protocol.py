@@ -12,6 +12,8 @@ from typing import Any, Generic, TypeVar
 
 import numpy as np
 
+from ars_dist.algo.running_stats import RunningStats
+
 Params = tuple[np.ndarray, np.ndarray, np.ndarray]  # θ, observation mean, observation std
 EpisodeInfo = dict[str, Any]  # what the env reports of an episode (platoon env: energy, delay, vehicles …)
 # Per platoon vehicle in EpisodeInfo["vehicles"]: what evaluations and the MCAP episode channel keep.
@@ -79,8 +81,6 @@ class HalfResult:
 def pair_from_halves(k: int, plus: HalfResult, minus: HalfResult) -> PairResult:
     """The pair's result from its two rollouts. The one place a PairResult is built (a worker's run_pair
     calls it too), so a pair split over two workers gives the same floats as one worker running both."""
-    from ars_dist.algo.running_stats import RunningStats
-
     stats = RunningStats.from_batch(np.concatenate([plus.observations, minus.observations]))
     return PairResult(k=k, r_plus=plus.total_return, r_minus=minus.total_return, steps=plus.steps + minus.steps,
                       sim_steps=plus.sim_steps + minus.sim_steps, stats=stats.to_arrays(), info_plus=plus.info,

@@ -27,3 +27,9 @@ def test_a_resumed_run_or_too_few_evaluations_is_refused() -> None:
         time_to_policy.summarise(rows)
     with pytest.raises(ValueError, match="fewer than 2 evaluations"):
         time_to_policy.summarise(_rows({10: -0.5}))
+
+
+def test_a_missing_run_is_one_line_and_exit_2(tmp_path, capsys) -> None:
+    assert time_to_policy.main([str(tmp_path / "nowhere")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"error: {tmp_path / 'nowhere' / 'metrics.jsonl'}: ") and "\n" not in err

@@ -677,7 +677,7 @@ def cluster_model_table(path: Path) -> str:
 
     doc = _load(path)
     split = (f" Split pairs: {doc['rollouts']} rollouts of a run of the same config whose pairs were split "
-             f"(median {doc['rollout_s_median']:.2f} s, each with its own pre-load), drawn 2K at a time, for every "
+             f"(median {doc['rollout_s_median']:.2f} s; most pay their own pre-load), drawn 2K at a time, for every "
              "N > K (where the pool splits)." if "model_split" in doc else "")
     return cluster_model.markdown(doc) + (
         f"\nModel: the pool's dispatch replayed over pairs drawn from the {doc['pairs']} pairs the run measured "

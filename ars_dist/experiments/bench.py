@@ -110,7 +110,7 @@ def run(config: Config, episodes: int = 6, iterations: int = 3, growth: bool = F
         pool.shutdown()
         ray.kill(bench)
     # scaling and efficiency from the same 2-worker iterations, so they cannot disagree:
-    # scaling = 2 × efficiency × (1-worker wall / 2-worker busy), the last factor the rollouts' slowdown
+    # scaling = 2 × efficiency₂ ÷ efficiency₁ ÷ rollout_busy_2_over_1 (efficiency₁ = 1-worker busy / wall)
     ranges["scaling_1_over_2"] = ratio_range([s.wall_s for s in one], [s.wall_s for s in two])
     ranges["parallel_efficiency"] = ratio_range([s.busy_s for s in two], [2 * s.wall_s for s in two])
     ranges["rollout_busy_2_over_1"] = ratio_range([s.busy_s for s in two], [s.busy_s for s in one])
@@ -232,7 +232,7 @@ def run_env(config: Config, directions: tuple[int, ...] = (8, 32, 64, 128, 230),
             one.append(pool.map("run_pair", params, tasks, width=1)[1])
             results, stats = pool.map("run_pair", params, tasks)
             two.append(stats)
-            steps = sum(r.steps for r in results)
+            steps = sum(r.steps for r in results)  # the same tasks every repeat
     finally:
         pool.shutdown()
     rollouts = 2 * config.ars.directions

@@ -200,25 +200,29 @@ def figure(doc: dict[str, Any], path: Path) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = list(sys.argv[1:] if argv is None else argv)
-    if not args or args[0].startswith("-"):
-        print("usage: python -m ars_dist.experiments.cluster_model RUN_DIR [--split SPLIT_RUN_DIR] [--json FILE] "
-              "[--figure PNG]", file=sys.stderr)
-        return 2
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m ars_dist.experiments.cluster_model",
+                                     description="the cluster model's table from a run's measured pair times")
+    parser.add_argument("run_dir", type=Path)
+    parser.add_argument("--split", type=Path, metavar="SPLIT_RUN_DIR", help="a run of the same config with split pairs")
+    parser.add_argument("--json", type=Path, metavar="FILE")
+    parser.add_argument("--figure", type=Path, metavar="PNG")
+    args = parser.parse_args(argv)  # a usage error exits 2
+    command = ["python", "-m", "ars_dist.experiments.cluster_model", *(sys.argv[1:] if argv is None else argv)]
     try:
-        split = Path(args[args.index("--split") + 1]) if "--split" in args else None
-        doc = table(Path(args[0]), split_dir=split)
-    except (OSError, ValueError, KeyError, IndexError) as err:
+        doc = table(args.run_dir, split_dir=args.split)
+        if args.json is not None:
+            from ars_dist.store import provenance
+            from ars_dist.store.run_files import atomic_write_bytes, json_text
+
+            doc["provenance"] = provenance.collect(command, 0.0, {})
+            atomic_write_bytes(args.json, json_text(doc, indent=1).encode())
+        if args.figure is not None:
+            figure(doc, args.figure)
+    except (OSError, ValueError, KeyError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 2
-    if "--json" in args:
-        from ars_dist.store import provenance
-        from ars_dist.store.run_files import atomic_write_bytes, json_text
-
-        doc["provenance"] = provenance.collect(["python", "-m", "ars_dist.experiments.cluster_model", *args], 0.0, {})
-        atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
-    if "--figure" in args:
-        figure(doc, Path(args[args.index("--figure") + 1]))
     print(markdown(doc))
     return 0
 

@@ -35,29 +35,33 @@ def summarise(rows: list[dict[str, Any]], share: float = SHARE) -> dict[str, Any
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = list(sys.argv[1:] if argv is None else argv)
-    if not args or args[0].startswith("-"):
-        print("usage: python -m ars_dist.experiments.time_to_policy RUN_DIR [--label TEXT] [--json FILE]",
-              file=sys.stderr)
-        return 2
-    path = Path(args[0]) / "metrics.jsonl"
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m ars_dist.experiments.time_to_policy",
+                                     description="a training run's wall time to its final θ and to 95 % of the way")
+    parser.add_argument("run_dir", type=Path)
+    parser.add_argument("--label", help="the run's name in the table (default: the folder's name)")
+    parser.add_argument("--json", type=Path, metavar="FILE")
+    args = parser.parse_args(argv)  # a usage error exits 2
+    command = ["python", "-m", "ars_dist.experiments.time_to_policy", *(sys.argv[1:] if argv is None else argv)]
+    path = args.run_dir / "metrics.jsonl"
     try:
         doc = summarise([json.loads(line) for line in path.read_text().splitlines()])
-        if (Path(args[0]) / "policy.npz").is_file():  # which θ this is the time to
+        if (args.run_dir / "policy.npz").is_file():  # which θ this is the time to
             from ars_dist.store.snapshots import inspect
 
-            doc["theta_sha256"] = inspect(Path(args[0]))["theta_sha256"]
-        doc["label"] = args[args.index("--label") + 1] if "--label" in args else Path(args[0]).name
-    except (OSError, ValueError, KeyError, IndexError) as err:
+            doc["theta_sha256"] = inspect(args.run_dir)["theta_sha256"]
+        doc["label"] = args.label or args.run_dir.name
+        if args.json is not None:
+            from ars_dist.store import provenance
+            from ars_dist.store.run_files import atomic_write_bytes, json_text
+
+            doc["run"] = str(args.run_dir)
+            doc["provenance"] = provenance.collect(command, 0.0, {})
+            atomic_write_bytes(args.json, json_text(doc, indent=1).encode())
+    except (OSError, ValueError, KeyError) as err:
         print(f"error: {path}: {err}", file=sys.stderr)
         return 2
-    if "--json" in args:
-        from ars_dist.store import provenance
-        from ars_dist.store.run_files import atomic_write_bytes, json_text
-
-        doc["run"] = args[0]
-        doc["provenance"] = provenance.collect(["python", "-m", "ars_dist.experiments.time_to_policy", *args], 0.0, {})
-        atomic_write_bytes(Path(args[args.index("--json") + 1]), json_text(doc, indent=1).encode())
     print(json.dumps(doc, indent=1))
     return 0
 

@@ -101,6 +101,7 @@ def run_iteration(
     # tasks name their config: a sweep's trainings share the actors
     tasks = pair_tasks(config, pool.register(config), j, deltas, record)
     results, map_stats, pair_busy = _run_pairs(pool, params_ref, tasks)
+    split = len(map_stats.task_busy_s) > len(tasks)  # one task per rollout
     r_plus = np.array([r.r_plus for r in results])
     r_minus = np.array([r.r_minus for r in results])
     update = ars.ars_step(state.theta, deltas, r_plus, r_minus, cfg.top_directions, cfg.step_size)
@@ -124,9 +125,9 @@ def run_iteration(
         "delta_theta_norm": update.step_norm,
         "worker_busy_s": map_stats.busy_s,
         "pair_busy_s": pair_busy,  # per direction k: what the cluster model (cluster_model) replays
-        "pairs_split": len(map_stats.task_busy_s) > len(tasks),
+        "pairs_split": split,
         # split pairs: each rollout's busy time (2k: θ + νδ_k, 2k + 1: θ − νδ_k), what the model splits by
-        "rollout_busy_s": map_stats.task_busy_s if len(map_stats.task_busy_s) > len(tasks) else None,
+        "rollout_busy_s": map_stats.task_busy_s if split else None,
         "obs_count": stats.count,
         "task_retries": map_stats.retries,
         "worker_restarts": map_stats.restarts,
