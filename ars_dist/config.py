@@ -478,6 +478,10 @@ class Ars(_Section):
     reward_shift: float = Field(0.0, ge=-1e6, le=1e6)
     """Subtracted from every step's reward in the training rollouts only (Mania et al.'s shift against a survival
     bonus); evaluations report the env's own return."""
+    normalize: bool = True
+    """true: V2, θ acts on the state normalised by the mean and std of every training state so far (the
+    paper's Algorithm 1); false: V1, θ acts on the raw state and the statistics stay empty (Mania et al.'s
+    V1 / V1-t, their fastest on Swimmer)."""
 
     @model_validator(mode="after")
     def _check(self) -> Ars:
@@ -606,7 +610,8 @@ class Checkpoint(_Section):
 
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
-HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0}
+HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0,
+                         "ars.normalize": True}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:

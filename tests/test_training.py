@@ -96,3 +96,44 @@ def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path
     assert best.iteration == peak and final.iteration == 12
     assert theta_sha256(best.theta) == theta_sha256(stopped.theta) != theta_sha256(final.theta)
     assert best.stats.count == stopped.stats.count
+
+
+def _raw_state_ars(config: Config) -> np.ndarray:
+    """Algorithm V1 by hand, in this process: every rollout acts with θ ± νδ on the raw state."""
+    from ars_dist.algo import ars
+    from ars_dist.algo.policy import LinearPolicy
+    from ars_workers.rollouts import run_rollout
+
+    cfg, theta = config.ars, np.zeros(4)
+    for j in range(cfg.iterations):
+        deltas = ars.directions(config.seed, j, cfg.directions, 4)
+        r = np.zeros((2, cfg.directions))
+        for k in range(cfg.directions):
+            seed = ars.env_seed(config.seed, j, k, *config.seeds.train)
+            for i, sign in enumerate((+1, -1)):
+                act = LinearPolicy(theta + sign * cfg.noise * deltas[k], np.zeros(4), np.ones(4))
+                r[i, k] = run_rollout(toy_env.ToyLinearEnv(), seed, act).total_return
+        theta = ars.ars_step(theta, deltas, r[0], r[1], cfg.top_directions, cfg.step_size).theta
+    return theta
+
+
+def test_normalize_false_is_v1_theta_on_the_raw_state_and_no_statistics(ray_local, tmp_path: Path) -> None:
+    config = Config().replace(**{
+        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 3, "ars.directions": 2,
+        "ars.top_directions": 1, "ars.step_size": 0.05, "ars.noise": 0.1, "eval.every": 0, "eval.episodes": 1,
+    })
+    v1 = config.replace(**{"ars.normalize": False})
+    # the default leaves the hash (and every published config) as it was
+    assert "normalize" not in config.to_dict()["ars"] and config.replace(**{"ars.normalize": True}) == config
+    assert v1.sha256() != config.sha256()
+    pool = WorkerPool(v1, 2)
+    try:
+        state = train(v1, pool, RunDir.create(tmp_path / "v1", v1))
+        v2_state = train(config, pool, RunDir.create(tmp_path / "v2", config))
+    finally:
+        pool.shutdown()
+    assert state.stats.count == 0 and inspect(tmp_path / "v1")["obs_count"] == 0
+    by_hand = _raw_state_ars(v1)
+    np.testing.assert_allclose(state.theta, by_hand, rtol=1e-12)
+    assert v2_state.stats.count == 3 * 2 * 2 * 20  # V2: every state of the 12 rollouts of 20 steps
+    assert not np.allclose(v2_state.theta, by_hand, rtol=1e-3)  # normalised states give another θ

@@ -106,7 +106,9 @@ def run_iteration(
     r_minus = np.array([r.r_minus for r in results])
     update = ars.ars_step(state.theta, deltas, r_plus, r_minus, cfg.top_directions, cfg.step_size)
     stats = state.stats
-    for r in results:  # fixed k order: the merged floats do not depend on who finished first
+    # fixed k order: the merged floats do not depend on who finished first; V1 (ars.normalize false)
+    # keeps the statistics empty, so the policy reads (0, 1) and θ acts on the raw state
+    for r in results if cfg.normalize else ():
         stats = stats.merge(RunningStats.from_arrays(r.stats))
     returns = np.concatenate([r_plus, r_minus])
     wall = map_stats.wall_s
