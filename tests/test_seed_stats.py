@@ -162,3 +162,34 @@ def test_the_headline_table_over_training_seeds_and_its_fixed_controllers(tmp_pa
     (tmp_path / "table2-s1.json").write_text(json.dumps(other))
     with pytest.raises(ValueError, match="table2-s1.json is not on the seeds, scenario and MDP of the others"):
         results_tables.headline_table(tmp_path)
+
+
+def test_fisher_exact_gives_the_textbook_p_values() -> None:
+    assert seed_stats.fisher_exact(3, 4, 1, 4) == pytest.approx(0.4857142857, abs=1e-9)  # Fisher's tea tasting
+    assert seed_stats.fisher_exact(1, 10, 3, 10) == pytest.approx(0.5820433437, abs=1e-9)  # scipy's value
+    assert seed_stats.fisher_exact(0, 10, 10, 10) == pytest.approx(2 / 184756)
+    assert seed_stats.fisher_exact(5, 10, 5, 10) == 1.0
+    with pytest.raises(ValueError, match="fisher_exact needs 0 ≤ k ≤ n, got 4/3 and 0/2"):
+        seed_stats.fisher_exact(4, 3, 0, 2)
+
+
+def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path: Path) -> None:
+    def curve(*returns: float) -> list[dict[str, Any]]:
+        return [{"episodes": 40 * (i + 1), "eval_return": r} for i, r in enumerate(returns)]
+
+    engine, reference = tmp_path / "engine", tmp_path / "reference"
+    engine.mkdir()
+    reference.mkdir()
+    (engine / "results.json").write_text(json.dumps({"cells": [
+        {"learning_curve": curve(100, 330), "controllers": {"ars": {"return": 340.0}}},
+        {"learning_curve": curve(100, 200), "controllers": {"ars": {"return": 190.0}}}]}))
+    for seed, (returns, final) in enumerate([((326, 350), 352.0), ((300, 340), 345.0), ((10, 20), 25.0)]):
+        (reference / f"seed={seed}.json").write_text(json.dumps({
+            "settings": {"env": "Swimmer-v5"}, "learning_curve": curve(*returns), "test_return": final}))
+    table = results_tables.implementations_table(engine, reference)
+    rows = table.splitlines()
+    assert rows[2] == "| this engine (`ars-dist sweep`) | 2 | 1/2 (0.09–0.91) | 80, – | 80 | 265 ± 953 |"
+    assert rows[3] == ("| independent V2-t (`tools.reference_ars`) | 3 | 2/3 (0.21–0.94) | 40, 80, – | 60 | "
+                       "241 ± 464 |")
+    assert "Fisher's exact p = 1.00" in rows[-1] and "+24 ± 565 (Welch)" in rows[-1]
+    assert "P(engine seed > reference seed) = 0.33" in rows[-1]  # 2 of the 6 seed pairs

@@ -91,7 +91,10 @@ def train(args: argparse.Namespace, seed: int) -> dict[str, Any]:
     import gymnasium
 
     env = gymnasium.make(args.env)
-    act_dim, obs_dim = env.action_space.shape[0], env.observation_space.shape[0]
+    act_shape, obs_shape = env.action_space.shape, env.observation_space.shape
+    if not act_shape or not obs_shape or len(act_shape) != 1 or len(obs_shape) != 1:
+        raise SystemExit(f"--env {args.env}: ARS needs 1-D Box observation and action spaces")
+    act_dim, obs_dim = act_shape[0], obs_shape[0]
     rng = np.random.default_rng(seed)
     theta = np.zeros((act_dim, obs_dim))
     sums = StateSums(obs_dim)

@@ -522,6 +522,43 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
     return "\n".join(lines)
 
 
+def implementations_table(engine_dir: Path, reference_dir: Path) -> str:
+    """This engine's V2-t (a sweep over training seeds) against tools/reference_ars (one `seed=N.json` per
+    training seed) on one task and budget: how many seeds reach Mania et al.'s threshold (Wilson 95 % CI),
+    episodes to it per seed, the final policy's test return over seeds (t CI); then Fisher's exact test of
+    equal reach rates, the difference of the final returns (Welch) and P(engine seed > reference seed)."""
+    cells = _load(engine_dir / "results.json")["cells"]
+    refs = [_load(path) for path in sorted(reference_dir.glob("seed=*.json"), key=lambda q: int(q.stem[5:]))]
+    if not refs:
+        raise ValueError(f"{reference_dir}: no seed=N.json")
+    env_id = refs[0]["settings"]["env"]
+    threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
+    runs = {"this engine (`ars-dist sweep`)": ([episodes_to_threshold(c["learning_curve"], threshold) for c in cells],
+                                              [c["controllers"]["ars"]["return"] for c in cells]),
+            "independent V2-t (`tools.reference_ars`)": ([episodes_to_threshold(r["learning_curve"], threshold)
+                                                         for r in refs], [r["test_return"] for r in refs])}
+    lines = [f"| {env_id}, threshold {threshold} | training seeds | seeds reaching it (95 % CI) | episodes to it, "
+             "per seed | median of those reaching it | final return (test seeds), mean ± 95 % CI over seeds |",
+             "|---|---:|---:|---|---:|---:|"]
+    for name, (reached, finals) in runs.items():
+        k = sum(r is not None for r in reached)
+        lo, hi = seed_stats.wilson(k, len(reached))
+        hit = sorted(r for r in reached if r is not None)
+        median = "–" if not hit else f"{float(np.median(hit)):.0f}"
+        lines.append(f"| {name} | {len(reached)} | {k}/{len(reached)} ({lo:.2f}–{hi:.2f}) | "
+                     f"{', '.join('–' if r is None else str(r) for r in reached)} | {median} | "
+                     f"{_pm(evaluation.spread(finals), 0)} |")
+    (mine, my_final), (theirs, their_final) = runs.values()
+    p = seed_stats.fisher_exact(sum(r is not None for r in mine), len(mine), sum(r is not None for r in theirs),
+                                len(theirs))
+    diff = seed_stats.welch(my_final, their_final)
+    better = seed_stats.probability_of_improvement(my_final, their_final)
+    lines += ["", f"Equal reach rates: Fisher's exact p = {p:.2f}. Final return, engine − reference: "
+              f"{evaluation.signed(diff['mean'], diff['ci95'], 0)} (Welch); P(engine seed > reference seed) = "
+              f"{better['p']:.2f} ({better['lo']:.2f}–{better['hi']:.2f}, stratified bootstrap)."]
+    return "\n".join(lines)
+
+
 def _over_seeds(cells: list[dict[str, Any]], controller: str, key: str) -> dict[str, Any]:
     """Mean ± 95 % CI over training seeds of each cell's mean (a trained controller)."""
     return evaluation.spread([c[controller].get(key) for c in cells if controller in c])
@@ -695,7 +732,8 @@ KINDS: dict[str, Callable[..., str]] = {
          "contexts": contexts_table, "bench": bench_table, "drl_tuning": drl_tuning_table,
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
-         "bench_env": bench_env_table, "drl_weights": drl_weights_table}
+         "bench_env": bench_env_table, "drl_weights": drl_weights_table,
+         "implementations": implementations_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:

@@ -146,6 +146,24 @@ def wilson(k: float, n: int) -> tuple[float | None, float | None]:
     return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
+def fisher_exact(k1: int, n1: int, k2: int, n2: int) -> float:
+    """Two-sided p of Fisher's exact test that k1/n1 and k2/n2 share one rate (e.g. the share of training
+    seeds reaching a threshold in two implementations): the total probability, with the margins fixed, of
+    every table no more likely than the one seen."""
+    from math import comb
+
+    hits, total = k1 + k2, n1 + n2
+    if not (0 <= k1 <= n1 and 0 <= k2 <= n2) or total == 0:
+        raise ValueError(f"fisher_exact needs 0 ≤ k ≤ n, got {k1}/{n1} and {k2}/{n2}")
+
+    def prob(a: int) -> float:  # hypergeometric: a of the hits in the first group
+        return comb(n1, a) * comb(n2, hits - a) / comb(total, hits)
+
+    seen = prob(k1)
+    tables = range(max(0, hits - n2), min(n1, hits) + 1)
+    return float(min(1.0, sum(q for q in map(prob, tables) if q <= seen * (1 + 1e-9))))
+
+
 def crawl_fraction(delays: Sequence[float], idm_delay: float | None,
                    margin: float = CRAWL_MARGIN_S) -> dict[str, Any]:
     """How many runs crawl (delay per vehicle > IDM's + `margin`), out of how many, with the Wilson CI."""
