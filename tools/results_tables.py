@@ -559,6 +559,40 @@ def implementations_table(engine_dir: Path, reference_dir: Path) -> str:
     return "\n".join(lines)
 
 
+def peers_table(folder: Path) -> str:
+    """tools/peers on one task: per implementation (a folder of seed=N.json), the training env steps per
+    second, how many seeds reach Mania et al.'s threshold and the episodes and training wall-clock to it
+    (medians over the seeds reaching it), the final test return over seeds, the peak memory of the whole
+    process tree and the process's whole wall time (start-up and evaluations included)."""
+    from tools.peers import IMPLEMENTATIONS
+
+    impls = [folder / i for i in IMPLEMENTATIONS if any((folder / i).glob("seed=*.json"))]
+    if not impls:
+        raise ValueError(f"{folder}: no IMPL/seed=N.json")
+    lines = ["| implementation | seeds | env steps/s (training) | seeds reaching the threshold (95 % CI) | episodes to "
+             "it (median) | training wall to it (s, median) | final return (test seeds), mean ± 95 % CI | peak "
+             "memory (MB, PSS) | whole run (s) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for impl in impls:
+        runs = [_load(path) for path in sorted(impl.glob("seed=*.json"))]
+        threshold = MANIA_TABLE1.get(runs[0]["task"]["env_id"].split("-")[0], (None, None))[0]
+        hits = [next((p for p in r["curve"] if p["eval_return"] >= threshold), None) if threshold else None
+                for r in runs]
+        reached = [h for h in hits if h is not None]
+        lo, hi = seed_stats.wilson(len(reached), len(runs))
+        share = f"{len(reached)}/{len(runs)} ({lo:.2f}–{hi:.2f})" if threshold else "– (no threshold)"
+
+        def median(values: list[float], digits: int = 0) -> str:
+            return "–" if not values else f"{float(np.median(values)):.{digits}f}"
+
+        lines.append(
+            f"| {impl.name} | {len(runs)} | {median([r['env_steps'] / r['train_wall_s'] for r in runs])} | "
+            f"{share} | {median([h['episodes'] for h in reached])} | "
+            f"{median([h['train_wall_s'] for h in reached])} | "
+            f"{_pm(evaluation.spread([r['test_return'] for r in runs]), 0)} | "
+            f"{median([r['peak_pss_mb'] for r in runs])} | {median([r['process_wall_s'] for r in runs])} |")
+    return "\n".join(lines)
+
+
 def _over_seeds(cells: list[dict[str, Any]], controller: str, key: str) -> dict[str, Any]:
     """Mean ± 95 % CI over training seeds of each cell's mean (a trained controller)."""
     return evaluation.spread([c[controller].get(key) for c in cells if controller in c])
@@ -733,7 +767,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
-         "implementations": implementations_table}
+         "implementations": implementations_table, "peers": peers_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:

@@ -204,14 +204,18 @@ class _Session:
             _log_pairs(log, state.iteration, results)
         found: dict[str, Any] = {}
         every = config.eval.every
+        eval_wall = 0.0
         if (every and state.iteration % every == 0) or state.iteration == total:
+            t_eval = time.perf_counter()
             found = _evaluate(self.pool, config, state, log)
+            eval_wall = time.perf_counter() - t_eval
             state = state.evaluated(found)
             if state.best_eval is not None and state.best_eval["iteration"] == state.iteration:
                 # a new best validation return: the θ a user should deploy if a later one gets worse
                 run.save_policy(PolicySnapshot(state.best_theta, state.best_stats, state.iteration, config, names),
                                 best=True)
         row.update({f"eval_{k}": found.get(k) for k in EVAL_KEYS})
+        row["eval_wall_s"] = eval_wall  # so a training wall-clock can leave the validation episodes out
         run.save_policy(PolicySnapshot(state.theta, state.stats, state.iteration, config, names))
         row["wall_s"] = time.perf_counter() - t0
         row["elapsed_s"] = time.perf_counter() - self.started

@@ -1,0 +1,56 @@
+"""tools/peers on a real Gymnasium env: the four implementations train on one budget, each run's file holds
+its curve, steps and peak memory, a rerun keeps finished runs, and the table reads them."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from tools import peers, results_tables
+
+PENDULUM = """name: pendulum
+seed: 0
+ars: {iterations: 4, directions: 2, top_directions: 1, step_size: 0.02, noise: 0.03, reward_shift: 0}
+workers: {count: 2, env: "gymnasium:Pendulum-v1", env_kwargs: {}}
+eval: {every: 2, episodes: 2, seeds_from: 100000}
+logging: {mcap: none, every: 10}
+checkpoint: {every: 50, keep: 2}
+"""
+
+
+@pytest.mark.slow
+def test_every_implementation_trains_on_the_same_budget(tmp_path: Path) -> None:
+    pytest.importorskip("sb3_contrib")
+    pytest.importorskip("evotorch")
+    config = tmp_path / "pendulum.yaml"
+    config.write_text(PENDULUM)
+    args = ["--task", str(config), "--seeds", "0:0", "--out", str(tmp_path / "out")]
+    assert peers.main(args) == 0
+    for impl in peers.IMPLEMENTATIONS:
+        doc = json.loads((tmp_path / "out" / impl / "seed=0.json").read_text())
+        # 4 iterations × 2N = 4 episodes of Pendulum's 200 steps, evaluated after iterations 2 and 4
+        assert [(p["iteration"], p["episodes"], p["env_steps"]) for p in doc["curve"]] == [(2, 8, 1600), (4, 16, 3200)]
+        assert doc["env_steps"] == 3200 and doc["episodes"] == 16
+        assert -2000 < doc["test_return"] < 0  # Pendulum's return: minus the swing-up cost
+        assert 50 < doc["peak_pss_mb"] < 8000 and 0 < doc["train_wall_s"] < doc["process_wall_s"]
+        assert doc["provenance"]["command"][:3] == ["python", "-m", "tools.peers"]
+    before = {p: p.stat().st_mtime_ns for p in (tmp_path / "out").glob("*/seed=0.json")}
+    assert peers.main(args) == 0  # resumable: nothing reruns
+    assert {p: p.stat().st_mtime_ns for p in before} == before
+    rows = results_tables.peers_table(tmp_path / "out").splitlines()
+    assert [r.split(" | ")[0] for r in rows[2:]] == [f"| {i}" for i in peers.IMPLEMENTATIONS]
+    assert all(" | 1 | " in r and "– (no threshold)" in r for r in rows[2:])
+
+
+def test_bad_arguments_are_one_line_and_exit_2(capsys: pytest.CaptureFixture[str]) -> None:
+    for argv, message in ((["--task", "nosuch", "--seeds", "0:0", "--out", "x"],
+                           "--task nosuch: neither configs/mujoco/nosuch.yaml nor a config file"),
+                          (["--task", "swimmer", "--seeds", "0:0", "--impl", "rllib", "--out", "x"],
+                           "--impl rllib: not one of engine, sb3, sb3-async, evotorch"),
+                          (["--task", "swimmer", "--seeds", "5:1", "--out", "x"], "--seeds 5:1: no seed in the range")):
+        with pytest.raises(SystemExit) as stop:
+            peers.main(argv)
+        assert stop.value.code == 2
+        assert message in capsys.readouterr().err

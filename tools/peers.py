@@ -1,0 +1,350 @@
+"""Side by side on one machine: this engine against the ARS a Gymnasium user would otherwise pick (issue 35).
+
+    python -m tools.peers --task swimmer --seeds 0:4 --out results/peers/swimmer \
+        [--impl engine,sb3,sb3-async,evotorch] [--iterations N]
+
+Every implementation trains a linear policy on the task of `configs/mujoco/<task>.yaml` with that file's
+settings (N directions, b, α, ν, shift, the iteration budget): this engine (`ars-dist train` on 2 Ray
+workers); sb3-contrib's ARS, in one process (`sb3`) and with `AsyncEval` on 2 processes (`sb3-async`),
+observations normalised by `VecNormalize` (no reward normalisation, rl-zoo's setting); EvoTorch's PGPE
+on 2 Ray actors (`evotorch`), its closest ARS-like setting: symmetric pairs, population 2N, a fixed
+ν (stdev learning rate 0), plain SGD at α on centred ranks (EvoTorch has no top-b nor σ_R scaling), with
+its own observation normalisation. Each run is a child process; the parent samples the PSS of its whole
+process tree (Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the
+current policy runs on the config's validation seeds, and the final one on its test seeds; the training
+wall-clock leaves these evaluations out. One `IMPL/seed=N.json` per run (resumable); the table is
+results_tables' `peers` kind.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+IMPLEMENTATIONS = ("engine", "sb3", "sb3-async", "evotorch")
+REPO = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Task:
+    """What every implementation is given: the env, ARS's settings and budget, the evaluation seeds."""
+
+    config: str  # the config file every implementation reads its settings from
+    env_id: str
+    directions: int
+    top: int
+    step_size: float
+    noise: float
+    shift: float
+    iterations: int
+    eval_every: int
+    eval_episodes: int
+    validation_from: int
+    test_from: int
+    test_episodes: int = 10
+
+    @classmethod
+    def from_config(cls, path: Path, iterations: int | None = None) -> Task:
+        from ars_dist.config import load
+
+        config = load(path)
+        a = config.ars
+        env_id = config.workers.env.removeprefix("gymnasium:")
+        return cls(str(path), env_id, a.directions, a.top_directions, a.step_size, a.noise, a.reward_shift,
+                   iterations or a.iterations, config.eval.every, config.eval.episodes, config.eval.seeds_from,
+                   config.seeds.test[0])
+
+
+class TrainClock:
+    """Training wall-clock: evaluations run inside `paused()` and are left out."""
+
+    def __init__(self) -> None:
+        self.started, self.paused_s = time.perf_counter(), 0.0
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.started - self.paused_s
+
+    def paused(self, run: Callable[[], float]) -> float:
+        t0 = time.perf_counter()
+        try:
+            return run()
+        finally:
+            self.paused_s += time.perf_counter() - t0
+
+
+def mean_return(env_id: str, act: Callable[[np.ndarray], np.ndarray], seeds: list[int]) -> float:
+    """The mean return of `act` over episodes reset with `seeds`, actions clipped to the action space (as every
+    implementation here does)."""
+    import gymnasium
+
+    env = gymnasium.make(env_id)
+    low, high = env.action_space.low, env.action_space.high
+    totals = []
+    for seed in seeds:
+        x, _ = env.reset(seed=seed)
+        total, done = 0.0, False
+        while not done:
+            x, r, terminated, truncated, _ = env.step(np.clip(act(np.asarray(x)), low, high).astype(np.float32))
+            total += float(r)
+            done = terminated or truncated
+        totals.append(total)
+    env.close()
+    return float(np.mean(totals))
+
+
+def _seeds(first: int, count: int) -> list[int]:
+    return list(range(first, first + count))
+
+
+# ---------------------------------------------------------------------------------------------- engine
+def run_engine(task: Task, seed: int) -> dict[str, Any]:
+    """`ars-dist train` as its own child process; the curve from its metrics (wall − evaluation wall)."""
+    from ars_dist.store.run_files import load_policy
+
+    with tempfile.TemporaryDirectory(prefix="peers-engine-") as tmp:
+        run = Path(tmp) / "run"
+        cmd = ["ars-dist", "train", task.config, "--set", f"seed={seed}",
+               "--set", f"ars.iterations={task.iterations}", "--set", "logging.mcap=none", "--out", str(run)]
+        subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+        curve, episodes, steps, wall = [], 0, 0, 0.0
+        for line in (run / "metrics.jsonl").read_text().splitlines():
+            row = json.loads(line)
+            episodes += row["rollouts"]
+            steps += row["decision_steps"]
+            wall += row["wall_s"] - row.get("eval_wall_s", 0.0)
+            if row.get("eval_return") is not None:
+                curve.append({"iteration": row["iteration"], "episodes": episodes, "env_steps": steps,
+                              "train_wall_s": wall, "eval_return": row["eval_return"]})
+        policy = load_policy(run / "policy.npz")
+        mean, std = policy.stats.mean_std()
+        scaled = np.where(std > 1e-8, policy.theta / np.where(std > 1e-8, std, 1.0), 0.0)
+        test = mean_return(task.env_id, lambda x: scaled @ (x - mean), _seeds(task.test_from, task.test_episodes))
+    return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": episodes, "train_wall_s": wall}
+
+
+# ---------------------------------------------------------------------------------------------- sb3-contrib
+def run_sb3(task: Task, seed: int, processes: int) -> dict[str, Any]:
+    """sb3-contrib's ARS with Mania et al.'s settings (one process, or AsyncEval over `processes`)."""
+    import gymnasium
+    from sb3_contrib import ARS
+    from sb3_contrib.common.vec_env import AsyncEval
+    from stable_baselines3.common.callbacks import BaseCallback
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
+
+    def make() -> Any:
+        return gymnasium.make(task.env_id)
+
+    def make_normalised() -> Any:  # the training env, and each AsyncEval process's own copy (synced by ARS)
+        return VecNormalize(DummyVecEnv([make]), norm_obs=True, norm_reward=False)
+
+    env = make_normalised()
+    model = ARS("LinearPolicy", env, n_delta=task.directions, n_top=task.top, learning_rate=task.step_size,
+                delta_std=task.noise, alive_bonus_offset=-task.shift, zero_policy=True, seed=seed, verbose=0)
+    curve: list[dict[str, Any]] = []
+    validation = _seeds(task.validation_from, task.eval_episodes)
+
+    def act(x: np.ndarray) -> np.ndarray:
+        action, _ = model.predict(env.normalize_obs(x), deterministic=True)
+        return np.asarray(action, dtype=np.float64)
+
+    class EvalEvery(BaseCallback):
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_start(self) -> None:  # after the previous update: θ_j is the current policy
+            done = model._n_updates
+            if done and done % task.eval_every == 0 and (not curve or curve[-1]["iteration"] < done):
+                curve.append({"iteration": done, "episodes": 2 * task.directions * done,
+                              "env_steps": model.num_timesteps, "train_wall_s": clock.elapsed(),
+                              "eval_return": clock.paused(lambda: mean_return(task.env_id, act, validation))})
+
+    async_eval = AsyncEval([make_normalised] * processes, model.policy) if processes > 1 else None
+    horizon = gymnasium.spec(task.env_id).max_episode_steps or 1000
+    clock = TrainClock()  # from here: the processes' start is in process_wall_s, not in the training wall
+    model.learn(total_timesteps=task.iterations * 2 * task.directions * horizon, callback=EvalEvery(),
+                async_eval=async_eval)
+    wall, steps = clock.elapsed(), model.num_timesteps
+    if not curve or curve[-1]["iteration"] < model._n_updates:
+        curve.append({"iteration": model._n_updates, "episodes": 2 * task.directions * model._n_updates,
+                      "env_steps": steps, "train_wall_s": wall,
+                      "eval_return": mean_return(task.env_id, act, validation)})
+    test = mean_return(task.env_id, act, _seeds(task.test_from, task.test_episodes))
+    return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": 2 * task.directions * model._n_updates,
+            "train_wall_s": wall}
+
+
+# ---------------------------------------------------------------------------------------------- EvoTorch
+def run_evotorch(task: Task, seed: int, actors: int) -> dict[str, Any]:
+    """EvoTorch's PGPE in its closest ARS-like setting on `actors` Ray actors."""
+    import ray
+    import torch
+    from evotorch.algorithms import PGPE
+    from evotorch.neuroevolution import GymNE
+
+    # the global generators, not problem.manual_seed: with its own generator EvoTorch 0.6.1's actors call
+    # problem.seed(), which GymNE does not have (AttributeError); the actors' seeds derive from these
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+    if actors > 1:  # a private local Ray (not a cluster named by RAY_ADDRESS), as the engine starts its own
+        ray.init(address="local", num_cpus=actors, include_dashboard=False, log_to_driver=False)
+    problem = GymNE(env=task.env_id, network="Linear(obs_length, act_length, bias=False)",
+                    observation_normalization=True, num_episodes=1, decrease_rewards_by=task.shift or None,
+                    initial_bounds=(0.0, 0.0), num_actors=actors if actors > 1 else None)
+    searcher = PGPE(problem, popsize=2 * task.directions, center_learning_rate=task.step_size,
+                    stdev_learning_rate=0.0, stdev_init=task.noise, optimizer="sgd", ranking_method="centered",
+                    symmetric=True, center_init=0.0, stdev_max_change=None)
+    clock, curve, steps = TrainClock(), [], 0
+    validation = _seeds(task.validation_from, task.eval_episodes)
+
+    def act(x: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            out = policy(torch.as_tensor(x, dtype=torch.float32))
+        return out.numpy().astype(np.float64)
+
+    for j in range(1, task.iterations + 1):
+        searcher.step()
+        steps = int(problem.status.get("total_interaction_count", 0))
+        if j % task.eval_every == 0 or j == task.iterations:
+            policy = problem.to_policy(searcher.status["center"])
+            curve.append({"iteration": j, "episodes": 2 * task.directions * j, "env_steps": steps,
+                          "train_wall_s": clock.elapsed(),
+                          "eval_return": clock.paused(lambda: mean_return(task.env_id, act, validation))})
+    wall = clock.elapsed()
+    policy = problem.to_policy(searcher.status["center"])
+    test = mean_return(task.env_id, act, _seeds(task.test_from, task.test_episodes))
+    if actors > 1:
+        problem.kill_actors()
+        ray.shutdown()
+    return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": 2 * task.directions * task.iterations,
+            "train_wall_s": wall}
+
+
+def run(impl: str, task: Task, seed: int) -> dict[str, Any]:
+    if impl == "engine":
+        return run_engine(task, seed)
+    if impl in ("sb3", "sb3-async"):
+        return run_sb3(task, seed, 2 if impl == "sb3-async" else 1)
+    return run_evotorch(task, seed, 2)
+
+
+# ---------------------------------------------------------------------------------------------- memory
+def tree_pss_mb(root: int) -> float:
+    """PSS of `root` and every descendant (shared pages counted once across them), in MB."""
+    from ars_dist.pool.orphan_reaper import descendants
+
+    total_kb = 0
+    for pid in [root, *descendants(root)]:
+        try:
+            for line in Path(f"/proc/{pid}/smaps_rollup").read_text().splitlines():
+                if line.startswith("Pss:"):
+                    total_kb += int(line.split()[1])
+                    break
+        except (OSError, ValueError):
+            continue
+    return total_kb / 1024
+
+
+def supervised(cmd: list[str]) -> tuple[int, float]:
+    """Run `cmd`, sampling its process tree's PSS every 0.25 s: (exit code, peak MB)."""
+    proc = subprocess.Popen(cmd)
+    peak, stop = [0.0], threading.Event()
+
+    def sample() -> None:
+        while not stop.wait(0.25):
+            peak[0] = max(peak[0], tree_pss_mb(proc.pid))
+
+    watcher = threading.Thread(target=sample, daemon=True)
+    watcher.start()
+    code = proc.wait()
+    stop.set()
+    watcher.join()
+    return code, peak[0]
+
+
+def _seed_range(text: str) -> list[int]:
+    first, _, last = text.partition(":")
+    try:
+        seeds = list(range(int(first), int(last or first) + 1))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--seeds {text}: expected FIRST:LAST, e.g. 0:4") from None
+    if not seeds:
+        raise argparse.ArgumentTypeError(f"--seeds {text}: no seed in the range")
+    return seeds
+
+
+def parse(argv: list[str]) -> argparse.Namespace:
+    p = argparse.ArgumentParser(prog="python -m tools.peers", description=__doc__.split("\n")[0])
+    p.add_argument("--task", required=True, help="swimmer, halfcheetah, … (configs/mujoco/TASK.yaml) or a config file")
+    p.add_argument("--seeds", type=_seed_range, required=True, help="training seeds FIRST:LAST")
+    p.add_argument("--impl", default=",".join(IMPLEMENTATIONS),
+                   help=f"comma-separated, of {', '.join(IMPLEMENTATIONS)}")
+    p.add_argument("--iterations", type=int, help="override the config's ARS iterations (a shorter budget)")
+    p.add_argument("--out", type=Path, required=True, help="folder: IMPL/seed=N.json per run")
+    p.add_argument("--one", help=argparse.SUPPRESS)  # IMPL:SEED:FILE, a supervised child's own run
+    args = p.parse_args(argv)
+    args.impl = [i.strip() for i in args.impl.split(",") if i.strip()]
+    unknown = [i for i in args.impl if i not in IMPLEMENTATIONS]
+    if unknown:
+        p.error(f"--impl {unknown[0]}: not one of {', '.join(IMPLEMENTATIONS)}")
+    named = REPO / "configs" / "mujoco" / f"{args.task}.yaml"
+    args.config = named if named.is_file() else Path(args.task)
+    if not args.config.is_file():
+        p.error(f"--task {args.task}: neither configs/mujoco/{args.task}.yaml nor a config file")
+    if args.iterations is not None and args.iterations < 1:
+        p.error(f"--iterations must be ≥ 1, got {args.iterations}")
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    args = parse(argv)
+    task = Task.from_config(args.config.resolve(), args.iterations)
+    if args.one:  # the child: one run, its result to the file the parent named
+        impl, seed, path = args.one.split(":", 2)
+        Path(path).write_text(json.dumps(run(impl, task, int(seed))))
+        return 0
+    from ars_dist.store import provenance
+    from ars_dist.store.run_files import atomic_write_bytes, json_text
+
+    command = ["python", "-m", "tools.peers", *argv]
+    for impl in args.impl:
+        for seed in args.seeds:
+            path = args.out / impl / f"seed={seed}.json"
+            if path.exists():  # resumable: a finished run is kept
+                continue
+            path.parent.mkdir(parents=True, exist_ok=True)
+            with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
+                child = Path(tmp.name)
+            t0 = time.perf_counter()
+            code, peak = supervised([sys.executable, "-m", "tools.peers", *argv, "--one", f"{impl}:{seed}:{child}"])
+            if code != 0:
+                print(f"{impl} seed {seed}: the run failed (exit {code})", file=sys.stderr)
+                return 1
+            result = json.loads(child.read_text())
+            child.unlink()
+            wall = time.perf_counter() - t0
+            doc = {"implementation": impl, "task": asdict(task), "seed": seed, **result,
+                   "peak_pss_mb": round(peak, 1), "process_wall_s": round(wall, 1),
+                   "provenance": provenance.collect(command, wall, {})}
+            atomic_write_bytes(path, json_text(doc).encode())
+            print(f"{impl} seed {seed}: test return {result['test_return']:.1f}, "
+                  f"{result['env_steps'] / max(result['train_wall_s'], 1e-9):.0f} env steps/s, peak {peak:.0f} MB",
+                  flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
