@@ -98,26 +98,35 @@ def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path
     assert best.stats.count == stopped.stats.count
 
 
-def _raw_state_ars(config: Config) -> np.ndarray:
-    """Algorithm V1 by hand, in this process: every rollout acts with θ ± νδ on the raw state."""
+def _ars_by_hand(config: Config) -> np.ndarray:
+    """Algorithm 1 / V1 by hand, in this process, from the paper's text: iteration j acts with θ_j ± νδ on
+    the state normalised by the mean and std of every state met in iterations < j (σ_0 = 0, Σ_0 = I; V1:
+    always the raw state), then adds this iteration's states: each state a policy acted on, in 2N rollouts."""
     from ars_dist.algo import ars
     from ars_dist.algo.policy import LinearPolicy
-    from ars_workers.rollouts import run_rollout
 
-    cfg, theta = config.ars, np.zeros(4)
+    cfg, theta, seen = config.ars, np.zeros(4), []
     for j in range(cfg.iterations):
+        rows = np.concatenate(seen) if seen and cfg.normalize else np.zeros((0, 4))
+        mean, std = (rows.mean(axis=0), rows.std(axis=0)) if len(rows) else (np.zeros(4), np.ones(4))
         deltas = ars.directions(config.seed, j, cfg.directions, 4)
         r = np.zeros((2, cfg.directions))
         for k in range(cfg.directions):
             seed = ars.env_seed(config.seed, j, k, *config.seeds.train)
             for i, sign in enumerate((+1, -1)):
-                act = LinearPolicy(theta + sign * cfg.noise * deltas[k], np.zeros(4), np.ones(4))
-                r[i, k] = run_rollout(toy_env.ToyLinearEnv(), seed, act).total_return
+                act = LinearPolicy(theta + sign * cfg.noise * deltas[k], mean, std)
+                env, states, done = toy_env.ToyLinearEnv(), [], False
+                x = env.reset(seed)
+                while not done:
+                    states.append(x)
+                    x, reward, done, _ = env.step(act(x))
+                    r[i, k] += reward
+                seen.append(np.array(states))
         theta = ars.ars_step(theta, deltas, r[0], r[1], cfg.top_directions, cfg.step_size).theta
     return theta
 
 
-def test_normalize_false_is_v1_theta_on_the_raw_state_and_no_statistics(ray_local, tmp_path: Path) -> None:
+def test_v1_and_v2_are_the_papers_algorithm_computed_by_hand(ray_local, tmp_path: Path) -> None:
     config = Config().replace(**{
         "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 3, "ars.directions": 2,
         "ars.top_directions": 1, "ars.step_size": 0.05, "ars.noise": 0.1, "eval.every": 0, "eval.episodes": 1,
@@ -133,7 +142,10 @@ def test_normalize_false_is_v1_theta_on_the_raw_state_and_no_statistics(ray_loca
     finally:
         pool.shutdown()
     assert state.stats.count == 0 and inspect(tmp_path / "v1")["obs_count"] == 0
-    by_hand = _raw_state_ars(v1)
+    by_hand = _ars_by_hand(v1)
     np.testing.assert_allclose(state.theta, by_hand, rtol=1e-12)
-    assert v2_state.stats.count == 3 * 2 * 2 * 20  # V2: every state of the 12 rollouts of 20 steps
+    # V2, the same by hand: the statistics' order (frozen within an iteration, this iteration's states added
+    # after its update) and contents (every state acted on, 12 rollouts of 20 steps) as the paper states them
+    assert v2_state.stats.count == 3 * 2 * 2 * 20
+    np.testing.assert_allclose(v2_state.theta, _ars_by_hand(config), rtol=1e-9)
     assert not np.allclose(v2_state.theta, by_hand, rtol=1e-3)  # normalised states give another θ
