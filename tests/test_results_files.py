@@ -24,7 +24,7 @@ PAGES = [README, *sorted((REPO / "docs").glob("*.md"))]  # the README and the do
 BLOCKS = [(k, p, t, page.relative_to(REPO).as_posix()) for page in PAGES for k, p, t in results_tables.blocks(page)]
 DRL_MODULES = ("ars_workers.examples.drl_baseline", "workers.drl_baseline")
 ANALYSIS_MODULES = ("ars_dist.experiments.cluster_model", "ars_dist.experiments.time_to_policy", "tools.reference_ars",
-                    "tools.peers")
+                    "tools.peers", "ars_workers.route.signal_prediction")
 
 
 def _provenances(sweeps: bool = True) -> list[Path]:

@@ -25,12 +25,12 @@ CORRIDOR = {"corridor": {"signals": [{"spacing": 400, "offset": 0}, {"spacing": 
 GRID_ROUTE = ["left1A1", "A1B1", "B1C1", "C1D1", "D1E1", "E1right1"]
 
 
-def _grid(folder: Path, programs: bool = True) -> Path:
-    """A 5 × 3 grid with signals at B1, C1, D1 (netgenerate, as the README's example)."""
+def _grid(folder: Path, programs: bool = True, kind: str = "static") -> Path:
+    """A 5 × 3 grid with signals at B1, C1, D1 (netgenerate, as the README's example), their programs of `kind`."""
     net = folder / "grid.net.xml"
     subprocess.run([str(binary("netgenerate")), "--grid", "--grid.x-number", "5", "--grid.y-number", "3",
                     "--grid.length", "250", "--grid.attach-length", "150", "--default.lanenumber", "1",
-                    "--default.speed", "13.89", "--tls.set", "B1,C1,D1", "--tls.default-type", "static",
+                    "--default.speed", "13.89", "--tls.set", "B1,C1,D1", "--tls.default-type", kind,
                     "--no-turnarounds", "true", "--output-file", str(net)], check=True, capture_output=True)
     if not programs:
         text = net.read_text()
@@ -47,6 +47,11 @@ def test_link_schedule_merges_phases_and_gives_the_next_green() -> None:
     assert signal_plan.remaining_and_next_green(schedule) == (13.0, 13.0)
     # link 1 is green now: its state lasts 10 s, the next green is now
     assert signal_plan.remaining_and_next_green(signal_plan.link_schedule(phases, 2, 10.0, 1, 0.0)) == (10.0, 0.0)
+    # link 0 in its yellow, 2 s left: red through the cross street's green and yellow (30 + 3 s), then green;
+    # the red interval is whole even at horizon 0 (it once stopped after the first red phase: 32 s)
+    yellow = signal_plan.link_schedule(phases, 1, 2.0, 0, 0.0)
+    assert yellow == [("y", 0.0, 2.0), ("r", 2.0, 35.0)]
+    assert signal_plan.remaining_and_next_green(yellow) == (2.0, 35.0)
     windows = signal_plan.green_windows(schedule)
     assert signal_plan.advisory_speed(130.0, windows, 13.0, 4.0) == 10.0  # arrive as the green starts (13 s)
     assert signal_plan.advisory_speed(300.0, windows, 13.0, 4.0) == 13.0  # 23 s at V_max: inside the green
@@ -108,6 +113,29 @@ def test_route_plan_of_a_netgenerate_network(tmp_path: Path) -> None:
     bare = read_network(_grid(tmp_path / "bare", programs=False))
     with pytest.raises(RouteError, match=r"signal 'B1' on the route \(edge 'A1B1' → 'B1C1'\) has no program in "):
         plan_route(bare, GRID_ROUTE)
+
+
+def test_actuated_prediction_is_exact_without_traffic_and_in_its_band_with_it(tmp_path: Path) -> None:
+    """SUMO's actuated programs: with no car at the detectors every phase ends at its minDur, as predicted, to
+    the step; with traffic the greens stretch, the prediction comes early, and the green lies inside the band."""
+    from ars_workers.route.signal_prediction import measure
+
+    net = _grid(tmp_path, kind="actuated")
+    assert read_network(net).programs["B1"].kind == "actuated"
+    plan_route(read_network(net), GRID_ROUTE)  # accepted on the route (it was refused by name)
+    flows = tmp_path / "flows.rou.xml"
+    flows.write_text('<routes><flow id="we" begin="0" end="9000" probability="0.15" from="left1A1" to="E1right1"/>'
+                     '<flow id="sn" begin="0" end="9000" probability="0.08" from="bottom1B0" to="B2top1"/></routes>')
+    quiet = measure(net, ["B1", "C1"], cycles=20)
+    busy = measure(net, ["B1", "C1"], cycles=20, routes=flows, seed=3)
+    for tls in ("B1", "C1"):
+        assert quiet[tls]["adaptive"] and quiet[tls]["cycles"] >= 20 and quiet[tls]["samples"] > 500
+        assert quiet[tls]["max_abs_error_s"] == pytest.approx(0.0, abs=1e-9)
+        assert busy[tls]["within_band"] == 1.0
+        assert busy[tls]["mean_error_s"] < -0.1  # the greens came later than their minDur
+    (tmp_path / "static").mkdir()
+    fixed = measure(_grid(tmp_path / "static"), ["B1"], cycles=5, routes=flows)  # fixed-time: known ahead
+    assert not fixed["B1"]["adaptive"] and fixed["B1"]["max_abs_error_s"] == pytest.approx(0.0, abs=1e-9)
 
 
 def test_network_config_paths_and_keys(tmp_path: Path) -> None:

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from ars_workers.platoon.scenario import ScenarioError
+from ars_workers.route.signal_plan import SUPPORTED_KINDS
 
 VEHICLE_CLASS = "passenger"  # every car of the scenario is a passenger car
 
@@ -202,7 +203,8 @@ def check_route(net: Network, edges: list[str], what: str = "scenario.route") ->
 
 
 def plan_route(net: Network, edges: list[str]) -> RoutePlan:
-    """The route's geometry and its signals, each with a fixed-time program (else a RouteError)."""
+    """The route's geometry and its signals, each with a fixed-time, actuated or delay-based program (else a
+    RouteError)."""
     check_route(net, edges)
     offsets, lengths, speeds, signals = [], [], [], []
     pos = 0.0
@@ -220,9 +222,9 @@ def plan_route(net: Network, edges: list[str]) -> RoutePlan:
                 if program is None:
                     raise RouteError(f"signal '{name}' on the route (edge '{edge}' → '{edges[i + 1]}') has no program "
                                      f"in {net.path} or scenario.additional_files")
-                if program.kind != "static":
+                if program.kind not in SUPPORTED_KINDS:
                     raise RouteError(f"signal '{name}' on the route runs a '{program.kind}' program "
-                                     f"({program.source}); only fixed-time (static) programs are supported")
+                                     f"({program.source}); supported: {', '.join(SUPPORTED_KINDS)}")
                 signals.append(RouteSignal(name, i, pos))
             pos += _junction_length(net, edge, edges[i + 1])
     if not signals:

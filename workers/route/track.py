@@ -1,4 +1,4 @@
-"""RouteTrack: a route through k fixed-time signals (a generated corridor or the user's network). Where a
+"""RouteTrack: a route through k signals, fixed-time or adaptive (a generated corridor or the user's network). Where a
 car is along its trip (route index and lane position, accounted up to the last signal's stop line), the
 state ("the next signal on my route", `route.observation`) and GLOSA on any program (`route.signal_plan`).
 
@@ -19,6 +19,9 @@ from ars_workers.platoon.accounting import VehicleLedger
 from ars_workers.route import scenario as route_scenario
 from ars_workers.route import signal_plan
 from ars_workers.route.observation import RouteObservationLayout
+
+# TraCI's program types (TRAFFICLIGHT_TYPE_ACTUATED, _DELAYBASED) whose phase lengths follow the traffic
+ADAPTIVE_TYPES = (3, 5)
 
 
 class RouteTrack:
@@ -113,15 +116,20 @@ class RouteTrack:
         return float(min(self.vmax, self._sim.vehicle.getAllowedSpeed(vid)))
 
     def _program(self, tls: str) -> list[tuple[float, str]]:
-        """The (duration, state) phases SUMO runs at `tls` (fixed-time: read once per track)."""
+        """The (duration, state) phases predicted at `tls` (`signal_plan.predicted_phases`; read once per track:
+        a program's phases do not change, only how long an adaptive one runs them)."""
         if tls not in self._programs:
             tl = self._sim.trafficlight
             running = tl.getProgram(tls)
             logic = next(lg for lg in tl.getAllProgramLogics(tls) if lg.programID == running)
-            self._programs[tls] = [(float(ph.duration), ph.state) for ph in logic.phases]
+            adaptive = int(logic.type) in ADAPTIVE_TYPES
+            self._programs[tls] = signal_plan.predicted_phases(
+                [(float(ph.duration), float(ph.minDur), float(ph.maxDur), ph.state) for ph in logic.phases], adaptive)
         return self._programs[tls]
 
     def _link_schedule(self, tls: str, link: int, horizon: float) -> list[tuple[str, float, float]]:
+        """The link's classes ahead: the current phase until SUMO's next switch (for an adaptive program the
+        earliest it can end given its detectors so far), then the predicted phases."""
         tl = self._sim.trafficlight
         until = tl.getNextSwitch(tls) - self._sim.simulation.getTime()
         return signal_plan.link_schedule(self._program(tls), tl.getPhase(tls), until, link, horizon)
