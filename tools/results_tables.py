@@ -593,6 +593,23 @@ def peers_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+def signal_prediction_table(*docs: Path) -> str:
+    """ars_workers.route.signal_prediction documents (one per demand): per signal, how far the predicted time to
+    the next green was from when it came, over every not-green step of every link, and how often the green
+    fell inside the band."""
+    lines = ["| signal | demand | cycles | samples | bias (s) | mean abs error (s) | 95th pct (s) | max (s) | "
+             "green inside the band | mean band width (s) |", "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+    for path in docs:
+        doc = _load(path)
+        command = doc["provenance"]["command"]
+        demand = Path(command[command.index("--routes") + 1]).name if "--routes" in command else "none"
+        for tls, s in doc["signals"].items():
+            lines.append(f"| {tls} | {demand} | {s['cycles']} | {s['samples']} | {s['mean_error_s']:+.2f} | "
+                         f"{s['mean_abs_error_s']:.2f} | {s['p95_abs_error_s']:.1f} | {s['max_abs_error_s']:.1f} | "
+                         f"{100 * s['within_band']:.1f} % | {s['mean_band_width_s']:.1f} |")
+    return "\n".join(lines)
+
+
 def _over_seeds(cells: list[dict[str, Any]], controller: str, key: str) -> dict[str, Any]:
     """Mean ± 95 % CI over training seeds of each cell's mean (a trained controller)."""
     return evaluation.spread([c[controller].get(key) for c in cells if controller in c])
@@ -767,7 +784,8 @@ KINDS: dict[str, Callable[..., str]] = {
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
-         "implementations": implementations_table, "peers": peers_table}
+         "implementations": implementations_table, "peers": peers_table,
+         "signal_prediction": signal_prediction_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
