@@ -133,6 +133,9 @@ def test_actuated_prediction_is_exact_without_traffic_and_in_its_band_with_it(tm
         assert quiet[tls]["max_abs_error_s"] == pytest.approx(0.0, abs=1e-9)
         assert busy[tls]["within_band"] == 1.0
         assert busy[tls]["mean_error_s"] < -0.1  # the greens came later than their minDur
+    (tmp_path / "delay_based").mkdir()
+    delay = measure(_grid(tmp_path / "delay_based", kind="delay_based"), ["B1"], cycles=10, routes=flows)
+    assert delay["B1"]["predicted_at"] == "min" and delay["B1"]["within_band"] == 1.0
     (tmp_path / "static").mkdir()
     fixed = measure(_grid(tmp_path / "static"), ["B1"], cycles=5, routes=flows)  # fixed-time: known ahead
     assert not fixed["B1"]["adaptive"] and fixed["B1"]["max_abs_error_s"] == pytest.approx(0.0, abs=1e-9)

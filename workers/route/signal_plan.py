@@ -1,11 +1,13 @@
 """What one link of a signal program does next: pure math on the program's phases, for the route
 observation ("the next signal on my route") and GLOSA on any program (not just the paper's split phasing).
 
-Fixed-time programs are known ahead. Actuated and delay-based ones (SUMO's `actuated`, `delay_based`) lengthen a
-green phase while their detectors see demand, between its minDur and maxDur: the prediction takes SUMO's own
-next switch for the current phase (the earliest it can end given what the detectors saw so far) and each later
-phase at its minDur (what the controller runs when no car asks for more), and the band runs from that to
-every phase at its maxDur."""
+Fixed-time programs are known ahead. Adaptive ones (SUMO's `actuated`, `delay_based`) run each phase between
+its minDur and maxDur as the traffic asks. The prediction takes the current phase to SUMO's next switch (for
+an actuated phase the earliest end its detectors allow so far, moved later as cars arrive) and every later
+phase at its minDur; the band runs from that to every phase at its maxDur. For `actuated` this is what the
+program does when no car asks for more (measured: exact to the step in an empty network). A `delay_based`
+program holds each phase to its maxDur when nothing waits anywhere, but with cross traffic it switches near
+the minimum, so minDur is the better guess there too (measured in docs/scenarios.md)."""
 
 from __future__ import annotations
 
@@ -13,31 +15,49 @@ from collections.abc import Sequence
 
 GREEN, YELLOW, RED = "g", "y", "r"
 LINK_CLASSES = (RED, YELLOW, GREEN)  # the observation's one-hot order
-ADAPTIVE_KINDS = ("actuated", "delay_based")  # SUMO programs whose phase lengths follow the traffic
-SUPPORTED_KINDS = ("static", *ADAPTIVE_KINDS)
+# How each supported program kind's phases are predicted: at their duration or their minDur.
+PREDICTED_LENGTH = {"static": "duration", "actuated": "min", "delay_based": "min"}
+SUPPORTED_KINDS = tuple(PREDICTED_LENGTH)
+# TraCI's program types (TRAFFICLIGHT_TYPE_STATIC, _ACTUATED, _DELAYBASED) by their names in a .net.xml
+PROGRAM_KINDS = {0: "static", 3: "actuated", 5: "delay_based"}
 
 
-def predicted_phases(phases: Sequence[tuple[float, float, float, str]], adaptive: bool,
-                     latest: bool = False) -> list[tuple[float, str]]:
-    """(duration, state) per phase from SUMO's (duration, minDur, maxDur, state): a fixed-time program's own
-    durations; an adaptive one's minDur (the prediction) or, with `latest`, maxDur (the band's far end)."""
-    if not adaptive:
-        return [(d, s) for d, _lo, _hi, s in phases]
-    return [(hi if latest else lo, s) for _d, lo, hi, s in phases]
+def prediction_length(traci_type: int) -> str:
+    """PREDICTED_LENGTH of a running program, from TraCI's type number (an unknown one: as fixed-time)."""
+    return PREDICTED_LENGTH[PROGRAM_KINDS.get(int(traci_type), "static")]
+Phase = tuple[float, float, float, str]  # SUMO's (duration, minDur, maxDur, state)
 
 
-def to_green_band(phases: Sequence[tuple[float, float, float, str]], adaptive: bool, phase: int, until_switch: float,
-                  spent: float, link: int) -> tuple[float, float]:
-    """(predicted, latest) seconds until `link`'s next green (0, 0 when green now): the prediction as
-    `predicted_phases`; the latest with the current phase running to its maxDur and every later one to its."""
-    earliest = remaining_and_next_green(link_schedule(predicted_phases(phases, adaptive), phase, until_switch,
-                                                      link, 0.0))[1]
-    if not adaptive:
-        return earliest, earliest
-    longest = max(until_switch, phases[phase][2] - spent)
-    latest = remaining_and_next_green(link_schedule(predicted_phases(phases, adaptive, latest=True), phase,
-                                                    longest, link, 0.0))[1]
-    return earliest, max(earliest, latest)
+def phase_lengths(phases: Sequence[Phase], length: str) -> list[tuple[float, str]]:
+    """(seconds, state) per phase, each phase at its `length`: "duration", "min" or "max"."""
+    pick = {"duration": 0, "min": 1, "max": 2}[length]
+    return [(float(ph[pick]), ph[3]) for ph in phases]
+
+
+def current_remaining(phases: Sequence[Phase], length: str, phase: int, until_switch: float, spent: float) -> float:
+    """Seconds the current phase still runs, at `length`: SUMO's next switch, or for "max" (the band's far
+    end) at least up to its maxDur."""
+    return max(until_switch, phases[phase][2] - spent) if length == "max" else until_switch
+
+
+def predicted_schedule(phases: Sequence[Phase], length: str, phase: int, until_switch: float, spent: float,
+                       link: int, horizon: float) -> list[tuple[str, float, float]]:
+    """`link_schedule` of the program with its phases at `length` (the prediction: PREDICTED_LENGTH of its kind)."""
+    return link_schedule(phase_lengths(phases, length), phase,
+                         current_remaining(phases, length, phase, until_switch, spent), link, horizon)
+
+
+def to_green_band(phases: Sequence[Phase], length: str, phase: int, until_switch: float, spent: float,
+                  link: int) -> tuple[float, float, float]:
+    """(predicted, earliest, latest) seconds until `link`'s next green (all 0 when green now): the
+    prediction at `length`; the band with every phase at its minDur and at its maxDur."""
+    def to_green(at: str) -> float:
+        return remaining_and_next_green(predicted_schedule(phases, at, phase, until_switch, spent, link, 0.0))[1]
+
+    predicted = to_green(length)
+    if length == "duration":
+        return predicted, predicted, predicted
+    return predicted, min(predicted, to_green("min")), max(predicted, to_green("max"))
 
 
 def link_class(state: str) -> str:

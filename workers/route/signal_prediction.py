@@ -21,8 +21,6 @@ import numpy as np
 
 from ars_workers.route import signal_plan
 
-ADAPTIVE_TYPES = (3, 5)  # TraCI's TRAFFICLIGHT_TYPE_ACTUATED, _DELAYBASED
-
 
 def measure(net: Path, tls_ids: list[str], cycles: int, additional: Path | None = None, routes: Path | None = None,
             step_length: float = 0.5, seed: int = 0, max_time: float = 100_000.0) -> dict[str, Any]:
@@ -40,13 +38,14 @@ def measure(net: Path, tls_ids: list[str], cycles: int, additional: Path | None 
     libsumo.start(args)
     tl = libsumo.trafficlight
     try:
-        programs: dict[str, tuple[list[tuple[float, float, float, str]], bool, str]] = {}
+        programs: dict[str, tuple[list[signal_plan.Phase], str, str]] = {}
         for tls in tls_ids:
             running = tl.getProgram(tls)
             logic = next(lg for lg in tl.getAllProgramLogics(tls) if lg.programID == running)
             phases = [(float(p.duration), float(p.minDur), float(p.maxDur), p.state) for p in logic.phases]
-            programs[tls] = (phases, int(logic.type) in ADAPTIVE_TYPES, running)
-        pending: dict[tuple[str, int], list[tuple[float, float, float]]] = {}
+            length = signal_plan.prediction_length(logic.type)
+            programs[tls] = (phases, length, running)
+        pending: dict[tuple[str, int], list[tuple[float, float, float, float]]] = {}
         errors: dict[str, list[float]] = {t: [] for t in tls_ids}
         inside: dict[str, list[bool]] = {t: [] for t in tls_ids}
         widths: dict[str, list[float]] = {t: [] for t in tls_ids}
@@ -56,7 +55,7 @@ def measure(net: Path, tls_ids: list[str], cycles: int, additional: Path | None 
             libsumo.simulationStep()
             now = libsumo.simulation.getTime()
             for tls in tls_ids:
-                phases, adaptive, _ = programs[tls]
+                phases, length, _ = programs[tls]
                 phase, state = tl.getPhase(tls), tl.getRedYellowGreenState(tls)
                 if phase == 0 and last_phase[tls] != 0:
                     done[tls] += 1
@@ -65,25 +64,25 @@ def measure(net: Path, tls_ids: list[str], cycles: int, additional: Path | None 
                 for link, letter in enumerate(state):
                     key = (tls, link)
                     if signal_plan.link_class(letter) == signal_plan.GREEN:
-                        for t0, predicted, latest in pending.pop(key, []):
+                        for t0, predicted, earliest, latest in pending.pop(key, []):
                             actual = now - t0
                             errors[tls].append(predicted - actual)
-                            # the band holds when the green came neither before the prediction nor after the far end
-                            inside[tls].append(predicted - 1e-6 <= actual <= latest + 1e-6)
-                            widths[tls].append(latest - predicted)
+                            inside[tls].append(earliest - 1e-6 <= actual <= latest + 1e-6)
+                            widths[tls].append(latest - earliest)
                         continue
-                    predicted, latest = signal_plan.to_green_band(phases, adaptive, phase, until, spent, link)
-                    pending.setdefault(key, []).append((now, predicted + step_length, latest + step_length))
+                    band = signal_plan.to_green_band(phases, length, phase, until, spent, link)
+                    pending.setdefault(key, []).append((now, *(x + step_length for x in band)))
         return {tls: _summary(errors[tls], inside[tls], widths[tls], done[tls], programs[tls]) for tls in tls_ids}
     finally:
         libsumo.close()
 
 
 def _summary(errors: list[float], inside: list[bool], widths: list[float], cycles: int,
-             program: tuple[list[tuple[float, float, float, str]], bool, str]) -> dict[str, Any]:
+             program: tuple[list[signal_plan.Phase], str, str]) -> dict[str, Any]:
     e = np.abs(np.asarray(errors, dtype=np.float64))
-    phases, adaptive, program_id = program
-    return {"program": program_id, "adaptive": adaptive, "cycles": cycles, "samples": len(errors),
+    phases, length, program_id = program
+    return {"program": program_id, "adaptive": length != "duration", "predicted_at": length, "cycles": cycles,
+            "samples": len(errors),
             "mean_error_s": float(np.mean(errors)) if errors else None,
             "mean_abs_error_s": float(e.mean()) if errors else None,
             "p95_abs_error_s": float(np.percentile(e, 95)) if errors else None,
@@ -118,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {err}", file=sys.stderr)
         return 2
     for tls, s in found.items():
-        print(f"{tls} ({'adaptive' if s['adaptive'] else 'fixed-time'}, {s['cycles']} cycles, {s['samples']} samples): "
+        print(f"{tls} (phases at {s['predicted_at']}, {s['cycles']} cycles, {s['samples']} samples): "
               f"mean abs error {s['mean_abs_error_s']:.2f} s, bias {s['mean_error_s']:+.2f} s, "
               f"within band {100 * s['within_band']:.1f} %")
     if args.json:

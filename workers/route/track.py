@@ -1,4 +1,4 @@
-"""RouteTrack: a route through k signals, fixed-time or adaptive (a generated corridor or the user's network). Where a
+"""RouteTrack: a route through k signals, fixed-time or adaptive (a corridor or the user's network). Where a
 car is along its trip (route index and lane position, accounted up to the last signal's stop line), the
 state ("the next signal on my route", `route.observation`) and GLOSA on any program (`route.signal_plan`).
 
@@ -20,9 +20,6 @@ from ars_workers.route import scenario as route_scenario
 from ars_workers.route import signal_plan
 from ars_workers.route.observation import RouteObservationLayout
 
-# TraCI's program types (TRAFFICLIGHT_TYPE_ACTUATED, _DELAYBASED) whose phase lengths follow the traffic
-ADAPTIVE_TYPES = (3, 5)
-
 
 class RouteTrack:
     def __init__(self, config: Config, sim: Any, group_size: int, cache_dir: Path | None):
@@ -36,7 +33,7 @@ class RouteTrack:
         self.layout = RouteObservationLayout(group_size)
         self.platoon_route = route_scenario.PLATOON_ROUTE
         self._passed: dict[str, list[float]] = {}  # vehicle → the times it crossed each signal so far
-        self._programs: dict[str, list[tuple[float, str]]] = {}
+        self._programs: dict[str, tuple[list[signal_plan.Phase], str]] = {}
 
     def start_episode(self, scenario: Scenario, context: dict[str, Any]) -> None:
         self._passed = {}
@@ -115,24 +112,24 @@ class RouteTrack:
     def free_speed(self, vid: str) -> float:
         return float(min(self.vmax, self._sim.vehicle.getAllowedSpeed(vid)))
 
-    def _program(self, tls: str) -> list[tuple[float, str]]:
-        """The (duration, state) phases predicted at `tls` (`signal_plan.predicted_phases`; read once per track:
-        a program's phases do not change, only how long an adaptive one runs them)."""
+    def _program(self, tls: str) -> tuple[list[signal_plan.Phase], str]:
+        """The phases SUMO runs at `tls` and how their lengths are predicted (`signal_plan.PREDICTED_LENGTH` of
+        the program's kind); read once per track: the phases do not change, only how long an adaptive
+        program runs them."""
         if tls not in self._programs:
             tl = self._sim.trafficlight
             running = tl.getProgram(tls)
             logic = next(lg for lg in tl.getAllProgramLogics(tls) if lg.programID == running)
-            adaptive = int(logic.type) in ADAPTIVE_TYPES
-            self._programs[tls] = signal_plan.predicted_phases(
-                [(float(ph.duration), float(ph.minDur), float(ph.maxDur), ph.state) for ph in logic.phases], adaptive)
+            phases = [(float(ph.duration), float(ph.minDur), float(ph.maxDur), ph.state) for ph in logic.phases]
+            self._programs[tls] = (phases, signal_plan.prediction_length(logic.type))
         return self._programs[tls]
 
     def _link_schedule(self, tls: str, link: int, horizon: float) -> list[tuple[str, float, float]]:
-        """The link's classes ahead: the current phase until SUMO's next switch (for an adaptive program the
-        earliest it can end given its detectors so far), then the predicted phases."""
+        """The link's classes ahead as predicted (`signal_plan.predicted_schedule`)."""
         tl = self._sim.trafficlight
+        phases, length = self._program(tls)
         until = tl.getNextSwitch(tls) - self._sim.simulation.getTime()
-        return signal_plan.link_schedule(self._program(tls), tl.getPhase(tls), until, link, horizon)
+        return signal_plan.predicted_schedule(phases, length, tl.getPhase(tls), until, 0.0, link, horizon)
 
     def glosa_speed(self, veh: VehicleLedger) -> float | None:
         nxt = self.next_signal(veh)
@@ -140,7 +137,7 @@ class RouteTrack:
             return None
         tls, link, distance, _state = nxt
         vmin = self.config.baselines.glosa_min_speed
-        cycle = sum(d for d, _s in self._program(tls))
+        cycle = sum(d for d, _s in signal_plan.phase_lengths(*self._program(tls)))
         schedule = self._link_schedule(tls, link, distance / vmin + cycle)
         return signal_plan.advisory_speed(distance, signal_plan.green_windows(schedule), self.free_speed(veh.vid),
                                           vmin)
