@@ -24,8 +24,8 @@ prefill() {  # the cells published in results/NAME (with their policy) count as 
     [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
     mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
   done; }
-# One core each: the sweep's cells one at a time on one worker... the sweep file runs 2 cells in parallel;
-# the reference is one process beside it.
+# The sweep runs 2 cells at a time (parallel: 2 in its file) and the reference is a third process beside
+# them: three share 2 cores, so the wall times of this queue are not a speed comparison (tools/peers is).
 prefill mania/swimmer mania_swimmer
 step sweep-mania_swimmer ars-dist sweep configs/sweeps/mania_swimmer.yaml --out "$runs/mania_swimmer" &
 sweep_pid=$!
