@@ -197,7 +197,8 @@ class PlatoonEnv:
         sc = self._scenario
         vtype = ("cav_idm" if ego_mode == "sumo_idm" else "cav") if i in self.cav_index else "hdv"
         self._sim.vehicle.add(
-            vid, self.track.platoon_route, typeID=vtype, depart=repr(depart), departLane="first", departPos="base",
+            vid, self.track.platoon_route, typeID=vtype, depart=repr(depart),
+            departLane=self.track.platoon_depart_lane(), departPos="base",
             departSpeed=depart_speed_arg(sc.platoon.depart_speed),
         )
         ledger = VehicleLedger(vid, depart, scenario_mod.powertrain(sc, vtype))
@@ -356,6 +357,7 @@ class PlatoonEnv:
             if ep.ego_mode != "sumo_idm" and cav.depart is not None and vid not in self._arrived:
                 commanded = self._command_ego(a_tilde, link_state if index == 0 else self.track.link_state(cav), vid)
                 record = commanded if index == 0 else record
+        self.track.keep_lanes([v.vid for v in ep.vehicles if v.depart is not None])
         sim.simulationStep()
         ep.sumo_steps += 1
         now = sim.simulation.getTime()

@@ -55,6 +55,12 @@ class IntersectionTrack:
         self._sim.vehicle.add(a.vid, a.route, typeID="bg", depart=repr(a.depart), departLane="first",
                               departPos="base", departSpeed="max")
 
+    def platoon_depart_lane(self) -> str:
+        return "first"
+
+    def keep_lanes(self, departed: list[str]) -> None:
+        """One lane per approach: nothing to keep."""
+
     # ------------------------------------------------------------------ where a car is
     def start_distance(self, vid: str) -> float:
         """It is inserted `length` in: its front's lane position."""

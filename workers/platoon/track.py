@@ -48,6 +48,13 @@ class Track(Protocol):
 
     def add_background(self, a: demand.Arrival) -> None: ...
 
+    def platoon_depart_lane(self) -> str:
+        """SUMO's departLane for the platoon's cars (all on one lane)."""
+
+    def keep_lanes(self, departed: list[str]) -> None:
+        """Before each SUMO step, the road's lane rules for the platoon's `departed` cars (some may have
+        arrived since); a one-lane road has none."""
+
     def start_distance(self, vid: str) -> float:
         """Where a just-inserted car's front is along its trip."""
 

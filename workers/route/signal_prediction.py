@@ -71,7 +71,8 @@ def measure(net: Path, tls_ids: list[str], cycles: int, additional: Path | None 
                             widths[tls].append(latest - earliest)
                         continue
                     band = signal_plan.to_green_band(phases, length, phase, until, spent, link)
-                    pending.setdefault(key, []).append((now, *(x + step_length for x in band)))
+                    predicted, earliest, latest = (x + step_length for x in band)
+                    pending.setdefault(key, []).append((now, predicted, earliest, latest))
         return {tls: _summary(errors[tls], inside[tls], widths[tls], done[tls], programs[tls]) for tls in tls_ids}
     finally:
         libsumo.close()

@@ -18,6 +18,7 @@ from ars_workers.platoon import demand
 from ars_workers.platoon.accounting import VehicleLedger
 from ars_workers.route import scenario as route_scenario
 from ars_workers.route import signal_plan
+from ars_workers.route.lanes import LaneKeeper
 from ars_workers.route.observation import RouteObservationLayout
 
 
@@ -34,9 +35,18 @@ class RouteTrack:
         self.platoon_route = route_scenario.PLATOON_ROUTE
         self._passed: dict[str, list[float]] = {}  # vehicle → the times it crossed each signal so far
         self._programs: dict[str, tuple[list[signal_plan.Phase], str]] = {}
+        self.lanes = LaneKeeper(sim, self.plan, self.route_pos)
 
     def start_episode(self, scenario: Scenario, context: dict[str, Any]) -> None:
         self._passed = {}
+        self.lanes.start_episode()
+
+    # ------------------------------------------------------------------ lanes (`route.lanes`)
+    def platoon_depart_lane(self) -> str:
+        return self.lanes.depart_lane()
+
+    def keep_lanes(self, departed: list[str]) -> None:
+        self.lanes.step(departed)
 
     # ------------------------------------------------------------------ demand
     def background(self, rng: np.random.Generator, until: float, prefix: str) -> list[demand.Arrival]:
