@@ -320,8 +320,9 @@ def main(argv: list[str] | None = None) -> int:
     from ars_dist.store.run_files import atomic_write_bytes, json_text
 
     command = ["python", "-m", "tools.peers", *argv]
-    for impl in args.impl:
-        for seed in args.seeds:
+    # seed by seed, every implementation in turn: a run cut short leaves the same seeds for each
+    for seed in args.seeds:
+        for impl in args.impl:
             path = args.out / impl / f"seed={seed}.json"
             if path.exists():  # resumable: a finished run is kept
                 continue
