@@ -199,7 +199,7 @@ parallel: 2
     publish.publish(out, tmp_path / "results" / "mania" / "pendulum")
     first = min(r["learning_curve"][0]["eval_return"] for r in results)  # both seeds reach it at their first eval
     row = results_tables.mania_table(tmp_path / "results" / "mania", {"Pendulum": (first, 0)}).splitlines()[2]
-    assert row.startswith(f"| Pendulum-v1 | {first} | 0 | 4, 4 | 2/2 | 8 | {mean:.0f} ± ")
+    assert row.startswith(f"| Pendulum-v1 | {first} | 0 | 4, 4 | 2/2 (0.34–1.00) | 8 | {mean:.0f} ± ")
 
 
 def test_a_matrix_run_resumes_bit_for_bit(ray_local, tmp_path: Path) -> None:

@@ -503,9 +503,9 @@ def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int 
 
 def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1) -> str:
     """Mania et al.'s Table 1 rows from one sweep folder per task under `folder` (seeds on the grid):
-    episodes to the threshold per training seed, the final policy's return on the test seeds, wall time."""
+    episodes to the threshold per training seed, the fraction reaching it (Wilson CI), the final policy's return on the test seeds, wall time."""
     lines = ["| task | threshold | paper: episodes (V2-t) | episodes to threshold, per seed | seeds reaching it "
-             "| episodes trained | final return (test seeds, mean over seeds ± 95 % CI) | train wall per seed (s) |",
+             "(95 % Wilson CI) | episodes trained | final return (test seeds, mean over seeds ± 95 % CI) | train wall per seed (s) |",
              "|---|---:|---:|---|---:|---:|---:|---:|"]
     for sweep_dir in sorted(d for d in folder.iterdir() if (d / "results.json").is_file()):
         cells = _load(sweep_dir / "results.json")["cells"]
@@ -517,8 +517,10 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
         walls = [c["learning_curve"][-1]["elapsed_s"] for c in cells if c["learning_curve"]]
         trained = max(c["learning_curve"][-1]["episodes"] for c in cells if c["learning_curve"])
         per_seed = ", ".join("–" if r is None else str(r) for r in reached)
-        lines.append(f"| {env_id} | {threshold} | {episodes} | {per_seed} | {sum(r is not None for r in reached)}/"
-                     f"{len(cells)} | {trained} | {_pm(finals, 0)} | {sum(walls) / len(walls):.0f} |")
+        k = sum(r is not None for r in reached)
+        lo, hi = seed_stats.wilson(k, len(cells))
+        lines.append(f"| {env_id} | {threshold} | {episodes} | {per_seed} | {k}/{len(cells)} ({lo:.2f}–{hi:.2f}) "
+                     f"| {trained} | {_pm(finals, 0)} | {sum(walls) / len(walls):.0f} |")
     return "\n".join(lines)
 
 
