@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Issue 34 item 2's experiment: how much ARS (and IDM, GLOSA) lose to actuated signals against the same grid
-# run fixed-time — the two sweeps configs/sweeps/grid_{fixed,actuated}_1to1.yaml, one after the other, from a
-# separate clone at a fixed commit, resumable (a sweep skips its finished cells).
+# run fixed-time — the sweeps configs/sweeps/grid_{fixed,actuated}_1to1{,_residual}.yaml (the linear and the
+# residual policy), one after the other, from a separate clone at a fixed commit, resumable (a sweep skips
+# its finished cells).
 #
 #   git clone REPO CLONE && cd CLONE && python3 -m venv .venv && . .venv/bin/activate && pip install -e .
 #   setsid nohup cluster/background/issue34_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
 #
 # Publish from the main checkout: python -m tools.publish RUNS/grid_fixed_1to1 results/grid_fixed_1to1 (and
-# the same for grid_actuated_1to1).
+# the same for the other three).
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
@@ -16,6 +17,6 @@ step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
   echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
   nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
   echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
-for signals in fixed actuated; do
-  step "sweep-grid_${signals}_1to1" ars-dist sweep "configs/sweeps/grid_${signals}_1to1.yaml" --out "$runs/grid_${signals}_1to1"
+for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual; do
+  step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done
