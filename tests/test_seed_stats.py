@@ -127,6 +127,29 @@ def test_a_cut_episode_shows_in_the_cut_column_and_a_dagger_in_every_table(tmp_p
     assert ctx[1].endswith(" †") and not ctx[4].endswith(" †") and ctx[-2] == "1 / 0"
 
 
+def test_the_actuation_table_pairs_per_test_seed_then_over_training_seeds(tmp_path: Path) -> None:
+    # actuated: ARS loses 10, 20, 30 per episode on training seeds 0, 1, 2, GLOSA 5, IDM nothing; one cut
+    fixed, actuated = _cells(), _cells(cut_seed=1)
+    for seed, cell in enumerate(actuated):
+        ars = cell["controllers"]["ars"]
+        ars["episodes"] = [{**e, "return": e["return"] - 10.0 * (seed + 1)} for e in ars["episodes"]]
+        ars["return"] -= 10.0 * (seed + 1)
+        glosa = cell["controllers"]["glosa"] = json.loads(json.dumps(cell["controllers"]["glosa"]))
+        glosa["episodes"] = [{**e, "return": e["return"] - 5.0} for e in glosa["episodes"]]
+        glosa["return"] -= 5.0
+    for name, cells in (("fixed", fixed), ("actuated", actuated)):
+        for cell in cells:
+            (tmp_path / name / "cells" / cell["cell"]).mkdir(parents=True)
+            (tmp_path / name / "cells" / cell["cell"] / "config.yaml").write_text("mdp: {base_controller: none}\n")
+        (tmp_path / name / "results.json").write_text(json.dumps({"sweep": name, "cells": cells}))
+    rows = results_tables.render("actuation", "fixed/results.json,actuated/results.json", tmp_path).splitlines()
+    ars, glosa, idm = (r.split(" | ") for r in rows[2:5])
+    half = seed_stats.t95(2) * 10.0 / np.sqrt(3)  # the t CI of 10, 20, 30
+    assert ars[0] == "| ARS, linear" and ars[1] == "3" and ars[8] == f"+20.0 ± {half:.1f}" and ars[9] == "0/1 † |"
+    assert ars[6] == f"{np.mean(ARS) - np.mean(GLOSA) + 50.0:+.1f}"  # its gain over IDM on fixed time
+    assert glosa[0] == "| GLOSA" and glosa[8] == "+5.0 ± 0.0 ¹" and idm[8] == "+0.0 ± 0.0 ¹"
+
+
 def test_fig10_band_is_over_training_seeds_for_a_learner_and_over_episodes_for_a_fixed_controller() -> None:
     cells = _cells()
     (ratio, ars), = report.weight_series(cells, "ars", "return")

@@ -503,9 +503,11 @@ def episodes_to_threshold(curve: list[dict[str, Any]], threshold: float) -> int 
 
 def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1) -> str:
     """Mania et al.'s Table 1 rows from one sweep folder per task under `folder` (seeds on the grid):
-    episodes to the threshold per training seed, the fraction reaching it (Wilson CI), the final policy's return on the test seeds, wall time."""
+    episodes to the threshold per training seed, the fraction reaching it (Wilson CI), the final policy's
+    return on the test seeds, wall time."""
     lines = ["| task | threshold | paper: episodes (V2-t) | episodes to threshold, per seed | seeds reaching it "
-             "(95 % Wilson CI) | episodes trained | final return (test seeds, mean over seeds ± 95 % CI) | train wall per seed (s) |",
+             "(95 % Wilson CI) | episodes trained | final return (test seeds, mean over seeds ± 95 % CI) "
+             "| train wall per seed (s) |",
              "|---|---:|---:|---|---:|---:|---:|---:|"]
     for sweep_dir in sorted(d for d in folder.iterdir() if (d / "results.json").is_file()):
         cells = _load(sweep_dir / "results.json")["cells"]
@@ -609,6 +611,67 @@ def signal_prediction_table(*docs: Path) -> str:
             lines.append(f"| {tls} | {demand} | {s['cycles']} | {s['samples']} | {s['mean_error_s']:+.2f} | "
                          f"{s['mean_abs_error_s']:.2f} | {s['p95_abs_error_s']:.1f} | {s['max_abs_error_s']:.1f} | "
                          f"{100 * s['within_band']:.1f} % | {s['mean_band_width_s']:.1f} |")
+    return "\n".join(lines)
+
+
+def actuation_table(*paths: Path) -> str:
+    """What actuated signals cost each controller against the same network run fixed-time: sweeps' results.json
+    in (fixed-time, actuated) pairs, one pair per policy class, the same training and test seeds in both. Per
+    controller the mean over training seeds on each network and its gain over IDM there; the cost is how much
+    of that gain actuation takes, (c − IDM) actuated − (c − IDM) fixed, paired per test seed within a training
+    seed, then the mean ± 95 % t CI over the training seeds (for IDM's and GLOSA's fixed rules, over the test
+    seeds: the variation of one fixed controller)."""
+    if len(paths) % 2:
+        raise ValueError("actuation: give results.json files in (fixed-time, actuated) pairs")
+    lines = ["| controller | training seeds | return, fixed-time | return, actuated | energy/veh (Wh), fixed → "
+             "actuated | delay/veh (s), fixed → actuated | return − IDM's, fixed-time | return − IDM's, actuated "
+             "| lost to actuation (return) | cut (fixed/actuated) |", "|---|---:|---:|---:|---|---|---:|---:|---:|---|"]
+
+    def by_seed(path: Path) -> dict[Any, dict[str, Any]]:
+        return {c["values"].get("seed"): c for c in _load(path)["cells"]}
+
+    def gain(cell: dict[str, Any], controller: str) -> dict[int, float]:  # test seed → return − IDM's
+        idm = {e["seed"]: e["return"] for e in cell["controllers"]["idm"]["episodes"]}
+        return {e["seed"]: e["return"] - idm[e["seed"]] for e in cell["controllers"][controller]["episodes"]}
+
+    rows: list[tuple[str, list[dict[str, Any]], list[dict[str, Any]], str]] = []
+    for k in range(0, len(paths), 2):
+        fixed, actuated = by_seed(paths[k]), by_seed(paths[k + 1])
+        seeds = sorted(set(fixed) & set(actuated), key=str)
+        pairs = ([fixed[s] for s in seeds], [actuated[s] for s in seeds])
+        cell_dir = paths[k].parent / "cells" / pairs[0][0]["cell"]
+        config = next(p for p in (cell_dir / "config.yaml", cell_dir / "run" / "config.yaml") if p.is_file())
+        linear = (yaml.safe_load(config.read_text()).get("mdp") or {}).get("base_controller", "none") == "none"
+        rows.append(("ARS, linear" if linear else "ARS, residual on GLOSA", *pairs, "ars"))
+        if k == 0:
+            rows += [("GLOSA", pairs[0][:1], pairs[1][:1], "glosa"), ("IDM", pairs[0][:1], pairs[1][:1], "idm")]
+    def mean(cells: list[dict[str, Any]], controller: str, key: str) -> float:
+        return float(np.mean([c["controllers"][controller][key] for c in cells]))
+
+    for label, fixed_cells, actuated_cells, controller in rows:
+        costs = []  # per training seed: (c − IDM) actuated − (c − IDM) fixed on each test seed
+        for f, a in zip(fixed_cells, actuated_cells, strict=True):
+            gf, ga = gain(f, controller), gain(a, controller)
+            costs.append([ga[s] - gf[s] for s in gf if s in ga])
+        over_seeds = controller == "ars" and len(costs) > 1
+        cost = seed_stats.mean_ci([float(np.mean(c)) for c in costs] if over_seeds else costs[0])
+        mark = "" if over_seeds else " ¹"
+        gains = [float(np.mean([np.mean(list(gain(c, controller).values())) for c in cells]))
+                 for cells in (fixed_cells, actuated_cells)]
+        returns = [f"{mean(cells, controller, 'return'):.1f}" for cells in (fixed_cells, actuated_cells)]
+        cuts = [sum(c["controllers"][controller].get("cut_episodes", 0) for c in cells)
+                for cells in (fixed_cells, actuated_cells)]
+        cut = f"{cuts[0]}/{cuts[1]}" + (" †" if any(cuts) else "")
+        cols = [f"{mean(fixed_cells, controller, k):.2f} → {mean(actuated_cells, controller, k):.2f}"
+                for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
+        lines.append(f"| {label} | {len(fixed_cells) if controller == 'ars' else '–'} | {returns[0]} | {returns[1]} "
+                     f"| {cols[0]} | {cols[1]} | {gains[0]:+.1f} | {gains[1]:+.1f} | "
+                     f"{evaluation.signed(0.0 - cost['mean'], cost['ci95'], 1)}{mark} | {cut} |")
+    lines += ["", "Lost to actuation: how much of the controller's gain over IDM (the ARS ego's null action) "
+              "actuated signals take, (c − IDM)_fixed − (c − IDM)_actuated, positive = a loss; paired per test "
+              "seed, then the mean ± 95 % t CI over the training seeds. ¹ a fixed rule (or one training seed): the "
+              "CI is over the test seeds, the variation of one fixed controller, not of a learner. † some episodes "
+              "did not end with the platoon across (cut): energy is over the others only, the return counts them."]
     return "\n".join(lines)
 
 
@@ -787,7 +850,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
          "implementations": implementations_table, "peers": peers_table,
-         "signal_prediction": signal_prediction_table}
+         "signal_prediction": signal_prediction_table, "actuation": actuation_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
