@@ -511,6 +511,10 @@ class Workers(_Section):
     …lqr_env:make are small envs with known optima."""
     env_kwargs: dict[str, Any] = Field(default_factory=dict)
     """Keyword arguments of the env; for gymnasium:<id>, of gymnasium.make (e.g. max_episode_steps)."""
+    clip_actions: bool = True
+    """gymnasium:<id>: clip the policy's action to the action space before the env sees it. false passes the
+    raw action, as Mania et al.'s code does: MuJoCo clamps the controls to their range itself, but the control
+    cost of the reward counts the raw action, which keeps θ out of saturation."""
     task_timeout: float = Field(300.0, gt=0, le=86_400)
     """Seconds a rollout task may run before its worker is presumed hung, killed and the task re-issued (s)."""
     max_task_attempts: int = Field(3, ge=1, le=100)
@@ -611,7 +615,7 @@ class Checkpoint(_Section):
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
 HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0,
-                         "ars.normalize": True}
+                         "ars.normalize": True, "workers.clip_actions": True}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:

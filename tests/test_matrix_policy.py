@@ -167,6 +167,25 @@ def test_gymnasium_env_errors_name_the_problem(tmp_path: Path) -> None:
         resolve("gymnasium:Pendulum-v1")(Config().replace(**{"workers.env_kwargs": {"no_such_arg": 1}}))
 
 
+def test_clip_actions_false_passes_the_raw_action_to_the_env() -> None:
+    # MountainCarContinuous clamps the force itself but charges 0.1·a² on the raw action, as MuJoCo's tasks
+    # charge their control cost: one step of a = 5 costs 0.1 clipped to the space, 2.5 raw.
+    pytest.importorskip("gymnasium")
+    from ars_workers.env_factory import resolve
+
+    rewards = {}
+    for clip in (True, False):
+        config = Config().replace(**{"workers.env": "gymnasium:MountainCarContinuous-v0", "workers.clip_actions": clip})
+        env = resolve(config.workers.env)(config)
+        env.reset(1)
+        rewards[clip] = env.step(np.array([5.0]))[1]
+        env.close()
+    assert rewards == {True: pytest.approx(-0.1, abs=1e-6), False: pytest.approx(-2.5, abs=1e-6)}
+    # the default is the published configs' own: their sha256 does not move
+    assert Config().replace(**{"workers.clip_actions": True}).sha256() == Config().sha256()
+    assert Config().replace(**{"workers.clip_actions": False}).sha256() != Config().sha256()
+
+
 def test_a_gymnasium_sweep_tabulates_returns(tmp_path: Path) -> None:
     """`ars-dist sweep` and `report` on a gymnasium task, and Mania et al.'s table from the published folder."""
     pytest.importorskip("gymnasium")

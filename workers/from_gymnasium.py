@@ -2,7 +2,7 @@
 
 The environment needs a 1-D Box observation and a 1-D Box action space. Each rollout resets it with the
 episode's env seed (`reset(seed=…)`), so a rollout is a pure function of (policy, seed) as on the
-platoon env; actions are clipped to the action space's own bounds. `workers.env_kwargs` go to
+platoon env; actions are clipped to the action space's own bounds unless `workers.clip_actions` is false. `workers.env_kwargs` go to
 `gymnasium.make` (e.g. `max_episode_steps`, the episode horizon). The survival-bonus shift of Mania et
 al. is `ars.reward_shift`, applied by the trainer, not here, so evaluations report the env's return.
 (`gym_env.py` is the other direction: the platoon env as a gymnasium.Env.)
@@ -59,6 +59,7 @@ class GymnasiumEnv:
         self.action_low = np.asarray(act_space.low, dtype=np.float64)
         self.action_high = np.asarray(act_space.high, dtype=np.float64)
         self._dtype = act_space.dtype
+        self._clip = config.workers.clip_actions if config is not None else True
         self._steps = 0
 
     def reset(self, seed: int) -> np.ndarray:
@@ -67,7 +68,9 @@ class GymnasiumEnv:
         return np.asarray(obs, dtype=np.float64)
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, dict[str, Any]]:
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.action_dim), self.action_low, self.action_high)
+        a = np.asarray(action, dtype=np.float64).reshape(self.action_dim)
+        if self._clip:
+            a = np.clip(a, self.action_low, self.action_high)
         a = np.where(np.isfinite(a), a, 0.0)  # a diverged policy on an unbounded space: no NaN into the physics
         obs, reward, terminated, truncated, _info = self._env.step(a.astype(self._dtype))
         self._steps += 1
