@@ -3,8 +3,9 @@
 The environment needs a 1-D Box observation and a 1-D Box action space. Each rollout resets it with the
 episode's env seed (`reset(seed=…)`), so a rollout is a pure function of (policy, seed) as on the
 platoon env; actions are clipped to the action space's own bounds unless `workers.clip_actions` is false.
-`workers.env_kwargs` go to `gymnasium.make` (e.g. `max_episode_steps`, the episode horizon). The survival-bonus shift of Mania et
-al. is `ars.reward_shift`, applied by the trainer, not here, so evaluations report the env's return.
+`workers.env_kwargs` go to `gymnasium.make` (e.g. `max_episode_steps`, the episode horizon). The
+survival-bonus shift of Mania et al. is `ars.reward_shift`, applied by the trainer, not here, so
+evaluations report the env's return.
 (`gym_env.py` is the other direction: the platoon env as a gymnasium.Env.)
 """
 
