@@ -216,3 +216,12 @@ def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path:
                        "241 ± 464 |")
     assert "Fisher's exact p = 1.00" in rows[-1] and "+24 ± 565 (Welch)" in rows[-1]
     assert "P(engine seed > reference seed) = 0.33" in rows[-1]  # 2 of the 6 seed pairs
+    # a second reference (the variant with clipped actions): its own row and its own comparison line
+    clipped = tmp_path / "clipped"
+    clipped.mkdir()
+    (clipped / "seed=0.json").write_text(json.dumps({
+        "settings": {"env": "Swimmer-v5", "clip": True}, "learning_curve": curve(330, 340), "test_return": 341.0}))
+    rows = results_tables.implementations_table(engine, reference, clipped).splitlines()
+    assert rows[4].startswith("| independent V2-t, actions clipped (`tools.reference_ars --clip`) | 1 | 1/1 ")
+    assert rows[-2].startswith("Against the independent V2-t: ") and \
+        rows[-1].startswith("Against the independent V2-t, actions clipped: equal reach rates, Fisher's exact p = 1.00")
