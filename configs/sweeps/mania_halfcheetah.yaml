@@ -1,7 +1,7 @@
-# Mania et al. (2018) Table 1, ARS V2-t on halfcheetah: 3 training seeds, the final policy on 10 test seeds.
+# Mania et al. (2018) Table 1, ARS V2-t on halfcheetah: 5 training seeds (issue 35 item 2), the final policy on 10 test seeds.
 name: mania_halfcheetah
 base: ../mujoco/halfcheetah.yaml
 grid:
-  seed: [0, 1, 2]
+  seed: [0, 1, 2, 3, 4]
 controllers: [ars]
 parallel: 2
