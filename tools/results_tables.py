@@ -648,6 +648,7 @@ def actuation_table(*paths: Path) -> str:
         return {e["seed"]: e["return"] - idm[e["seed"]] for e in cell["controllers"][controller]["episodes"]}
 
     rows: list[tuple[str, list[dict[str, Any]], list[dict[str, Any]], str]] = []
+    baselines: list[tuple[str, list[dict[str, Any]], list[dict[str, Any]], str]] = []
     for k in range(0, len(paths), 2):
         fixed, actuated = by_seed(paths[k]), by_seed(paths[k + 1])
         seeds = sorted(set(fixed) & set(actuated), key=str)
@@ -656,8 +657,9 @@ def actuation_table(*paths: Path) -> str:
         config = next(p for p in (cell_dir / "config.yaml", cell_dir / "run" / "config.yaml") if p.is_file())
         linear = (yaml.safe_load(config.read_text()).get("mdp") or {}).get("base_controller", "none") == "none"
         rows.append(("ARS, linear" if linear else "ARS, residual on GLOSA", *pairs, "ars"))
-        if k == 0:
-            rows += [("GLOSA", pairs[0][:1], pairs[1][:1], "glosa"), ("IDM", pairs[0][:1], pairs[1][:1], "idm")]
+        if k == 0:  # the fixed rules after the learners
+            baselines = [("GLOSA", pairs[0][:1], pairs[1][:1], "glosa"), ("IDM", pairs[0][:1], pairs[1][:1], "idm")]
+    rows += baselines
     def mean(cells: list[dict[str, Any]], controller: str, key: str) -> float:
         return float(np.mean([c["controllers"][controller][key] for c in cells]))
 
