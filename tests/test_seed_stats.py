@@ -204,8 +204,10 @@ def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path:
     engine.mkdir()
     reference.mkdir()
     (engine / "results.json").write_text(json.dumps({"cells": [
-        {"learning_curve": curve(100, 330), "controllers": {"ars": {"return": 340.0}}},
-        {"learning_curve": curve(100, 200), "controllers": {"ars": {"return": 190.0}}}]}))
+        {"cell": "seed=0", "learning_curve": curve(100, 330), "controllers": {"ars": {"return": 340.0}}},
+        {"cell": "seed=1", "learning_curve": curve(100, 200), "controllers": {"ars": {"return": 190.0}}}]}))
+    (engine / "cells" / "seed=0").mkdir(parents=True)
+    (engine / "cells" / "seed=0" / "config.yaml").write_text("workers: {env: 'gymnasium:Swimmer-v5'}\n")
     for seed, (returns, final) in enumerate([((326, 350), 352.0), ((300, 340), 345.0), ((10, 20), 25.0)]):
         (reference / f"seed={seed}.json").write_text(json.dumps({
             "settings": {"env": "Swimmer-v5"}, "learning_curve": curve(*returns), "test_return": final}))
@@ -214,8 +216,8 @@ def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path:
     assert rows[2] == "| this engine (`ars-dist sweep`) | 2 | 1/2 (0.09–0.91) | 80, – | 80 | 265 ± 953 |"
     assert rows[3] == ("| independent V2-t (`tools.reference_ars`) | 3 | 2/3 (0.21–0.94) | 40, 80, – | 60 | "
                        "241 ± 464 |")
-    assert "Fisher's exact p = 1.00" in rows[-1] and "+24 ± 565 (Welch)" in rows[-1]
-    assert "P(engine seed > reference seed) = 0.33" in rows[-1]  # 2 of the 6 seed pairs
+    assert "Fisher's exact p = 1.00" in rows[-1] and "engine − it: +24 ± 565 (Welch)" in rows[-1]
+    assert "P(engine seed > its seed) = 0.33" in rows[-1]  # 2 of the 6 seed pairs
     # a second reference (the variant with clipped actions): its own row and its own comparison line
     clipped = tmp_path / "clipped"
     clipped.mkdir()
@@ -223,5 +225,14 @@ def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path:
         "settings": {"env": "Swimmer-v5", "clip": True}, "learning_curve": curve(330, 340), "test_return": 341.0}))
     rows = results_tables.implementations_table(engine, reference, clipped).splitlines()
     assert rows[4].startswith("| independent V2-t, actions clipped (`tools.reference_ars --clip`) | 1 | 1/1 ")
+    # another engine sweep (raw actions) is told apart by its cells' config
+    raw = tmp_path / "raw"
+    (raw / "cells" / "seed=0").mkdir(parents=True)
+    (raw / "results.json").write_text((engine / "results.json").read_text())
+    raw_config = "workers: {env: 'gymnasium:Swimmer-v5', clip_actions: false}\n"
+    (raw / "cells" / "seed=0" / "config.yaml").write_text(raw_config)
+    three = results_tables.implementations_table(engine, raw).splitlines()
+    assert three[3].startswith("| this engine, raw actions (`workers.clip_actions: false`) | 2 | 1/2 ")
+    assert "Fisher's exact p = 1.00; final return, engine − it: +0 ± " in three[-1]
     assert rows[-2].startswith("Against the independent V2-t: ") and \
         rows[-1].startswith("Against the independent V2-t, actions clipped: equal reach rates, Fisher's exact p = 1.00")

@@ -526,33 +526,40 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
     return "\n".join(lines)
 
 
-def implementations_table(engine_dir: Path, *reference_dirs: Path) -> str:
-    """This engine's V2-t (a sweep over training seeds) against tools/reference_ars (one `seed=N.json` per
-    training seed; one folder per variant, e.g. with `--clip`) on one task and budget: how many seeds reach
-    Mania et al.'s threshold (Wilson 95 % CI), episodes to it per seed, the final policy's test return over
-    seeds (t CI); then per reference Fisher's exact test of equal reach rates, the difference of the final
-    returns (Welch) and P(engine seed > reference seed)."""
-    cells = _load(engine_dir / "results.json")["cells"]
-    references = []
-    for folder in reference_dirs:
+def implementations_table(engine_dir: Path, *others: Path) -> str:
+    """This engine's V2-t (a sweep over training seeds) against other runs of the same task and budget: more
+    engine sweeps (e.g. with `workers.clip_actions: false`) and tools/reference_ars folders (one `seed=N.json`
+    per training seed, e.g. with `--clip`). Per run: how many seeds reach Mania et al.'s threshold (Wilson 95 %
+    CI), episodes to it per seed, the final policy's test return over seeds (t CI); then against the first,
+    Fisher's exact test of equal reach rates, the difference of the final returns (Welch) and P(first > other)."""
+    def engine(folder: Path) -> tuple[str, str, list[int | None], list[float]]:
+        cells = _load(folder / "results.json")["cells"]
+        config = yaml.safe_load((folder / "cells" / cells[0]["cell"] / "config.yaml").read_text())
+        raw = not (config.get("workers") or {}).get("clip_actions", True)
+        env_id = config["workers"]["env"].removeprefix("gymnasium:")
+        threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
+        name = ("this engine, raw actions (`workers.clip_actions: false`)" if raw else "this engine (`ars-dist sweep`)")
+        return name, env_id, [episodes_to_threshold(c["learning_curve"], threshold) for c in cells], \
+            [c["controllers"]["ars"]["return"] for c in cells]
+
+    def reference(folder: Path) -> tuple[str, str, list[int | None], list[float]]:
         refs = [_load(path) for path in sorted(folder.glob("seed=*.json"), key=lambda q: int(q.stem[5:]))]
         if not refs:
             raise ValueError(f"{folder}: no seed=N.json")
-        references.append(refs)
-    env_id = references[0][0]["settings"]["env"]
-    threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
-    runs = {"this engine (`ars-dist sweep`)": ([episodes_to_threshold(c["learning_curve"], threshold) for c in cells],
-                                              [c["controllers"]["ars"]["return"] for c in cells])}
-    for refs in references:
-        clipped = refs[0]["settings"].get("clip", False)
-        name = ("independent V2-t, actions clipped (`tools.reference_ars --clip`)" if clipped
+        env_id = refs[0]["settings"]["env"]
+        threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
+        name = ("independent V2-t, actions clipped (`tools.reference_ars --clip`)" if refs[0]["settings"].get("clip")
                 else "independent V2-t (`tools.reference_ars`)")
-        runs[name] = ([episodes_to_threshold(r["learning_curve"], threshold) for r in refs],
-                      [r["test_return"] for r in refs])
+        return name, env_id, [episodes_to_threshold(r["learning_curve"], threshold) for r in refs], \
+            [r["test_return"] for r in refs]
+
+    runs = [engine(engine_dir)] + [engine(f) if (f / "results.json").is_file() else reference(f) for f in others]
+    env_id = runs[0][1]
+    threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
     lines = [f"| {env_id}, threshold {threshold} | training seeds | seeds reaching it (95 % CI) | episodes to it, "
              "per seed | median of those reaching it | final return (test seeds), mean ± 95 % CI over seeds |",
              "|---|---:|---:|---|---:|---:|"]
-    for name, (reached, finals) in runs.items():
+    for name, _env, reached, finals in runs:
         k = sum(r is not None for r in reached)
         lo, hi = seed_stats.wilson(k, len(reached))
         hit = sorted(r for r in reached if r is not None)
@@ -560,18 +567,16 @@ def implementations_table(engine_dir: Path, *reference_dirs: Path) -> str:
         lines.append(f"| {name} | {len(reached)} | {k}/{len(reached)} ({lo:.2f}–{hi:.2f}) | "
                      f"{', '.join('–' if r is None else str(r) for r in reached)} | {median} | "
                      f"{_pm(evaluation.spread(finals), 0)} |")
-    names = list(runs)
-    mine, my_final = runs[names[0]]
+    _first, _env, mine, my_final = runs[0]
     lines.append("")
-    for name in names[1:]:
-        theirs, their_final = runs[name]
+    for name, _env, theirs, their_final in runs[1:]:
         p = seed_stats.fisher_exact(sum(r is not None for r in mine), len(mine), sum(r is not None for r in theirs),
                                     len(theirs))
         diff = seed_stats.welch(my_final, their_final)
         better = seed_stats.probability_of_improvement(my_final, their_final)
         lines.append(f"Against the {name.split(' (')[0]}: equal reach rates, Fisher's exact p = {p:.2f}; final "
-                     f"return, engine − reference: {evaluation.signed(diff['mean'], diff['ci95'], 0)} (Welch); "
-                     f"P(engine seed > reference seed) = {better['p']:.2f} ({better['lo']:.2f}–{better['hi']:.2f}, "
+                     f"return, engine − it: {evaluation.signed(diff['mean'], diff['ci95'], 0)} (Welch); "
+                     f"P(engine seed > its seed) = {better['p']:.2f} ({better['lo']:.2f}–{better['hi']:.2f}, "
                      "stratified bootstrap).")
     return "\n".join(lines)
 
