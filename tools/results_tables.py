@@ -574,7 +574,9 @@ def implementations_table(engine_dir: Path, *others: Path) -> str:
                                     len(theirs))
         diff = seed_stats.welch(my_final, their_final)
         better = seed_stats.probability_of_improvement(my_final, their_final)
-        lines.append(f"Against the {name.split(' (')[0]}: equal reach rates, Fisher's exact p = {p:.2f}; final "
+        short = name.split(" (")[0]
+        lines.append(f"Against {short if short.startswith('this') else 'the ' + short}: equal reach rates, "
+                     f"Fisher's exact p = {p:.2f}; final "
                      f"return, engine − it: {evaluation.signed(diff['mean'], diff['ci95'], 0)} (Welch); "
                      f"P(engine seed > its seed) = {better['p']:.2f} ({better['lo']:.2f}–{better['hi']:.2f}, "
                      "stratified bootstrap).")

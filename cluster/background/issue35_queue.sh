@@ -4,7 +4,6 @@
 # counts as finished):
 #   1. Swimmer explained: this engine's V2-t at 10 training seeds beside the independent single-process
 #      V2-t of tools/reference_ars on the same budget (2000 episodes, N = b = 1, α 0.02, ν 0.01);
-#      then the engine with workers.clip_actions: false (the clipping is what moves the final return);
 #   2. the peers on Swimmer, 5 seeds (tools/peers: a speed comparison, so alone on the machine);
 #   3. Table 1 at 5 training seeds (Hopper, HalfCheetah, Walker2d) and Ant-v5.
 #
@@ -43,8 +42,6 @@ sweep_pid=$!
 step reference-swimmer python -m tools.reference_ars --env Swimmer-v5 --seeds 0:9 --episodes 2000 \
   --out "$runs/reference_ars/swimmer"
 wait $sweep_pid
-step sweep-mania_swimmer_noclip ars-dist sweep configs/sweeps/mania_swimmer_noclip.yaml \
-  --out "$runs/mania_swimmer_noclip"
 copy_seeds peers
 step peers-swimmer python -m tools.peers --task swimmer --seeds 0:4 --out "$runs/peers/swimmer"
 for task in hopper halfcheetah walker2d ant; do
