@@ -26,6 +26,9 @@ def _env(route: list[str] | None = None) -> PlatoonEnv:
     return PlatoonEnv(config)
 
 
+HELD: set[str] = set()  # every background car the lane rules held beside the platoon, over the test's episodes
+
+
 def _intruders(env: PlatoonEnv, seed: int, mode: str) -> list:
     """Every SUMO step, on every lane a platoon car is on: the platoon's cars there are consecutive in SUMO's
     order of that lane and in platoon order; while some are still to be inserted, nothing else is on the
@@ -34,6 +37,7 @@ def _intruders(env: PlatoonEnv, seed: int, mode: str) -> list:
 
     def checked(a_tilde: float) -> None:
         step(a_tilde)
+        HELD.update(f"{seed}:{vid}" for vid in env.track.lanes._held)
         platoon = [v.vid for v in env._ep.vehicles]
         present = set(sim.vehicle.getIDList())
         on_road = [vid for vid in platoon if vid in present]
@@ -70,8 +74,10 @@ def _broken(env: PlatoonEnv) -> dict[int, list]:
 @pytest.mark.parametrize("route", [None, LEFT_TURN], ids=["straight", "left-turn"])
 def test_the_platoon_stays_whole_on_every_lane_of_a_two_lane_network(route: list[str] | None) -> None:
     env = _env(route)
+    HELD.clear()
     try:
         broken = _broken(env)
+        assert len(HELD) >= 10  # the hold rule was at work, not idle (cars beside the platoon on many seeds)
         assert env.track.lanes.depart_lane() == ("1" if route else "0")  # the left turn is from the left lane
         assert [e for e, _start, _length in env.track.lanes.multi_lane][:3] == ["left1A1", ":A1_13", "A1B1"]
         # a background car held beside the platoon has its own mode back once the platoon is past it

@@ -16,17 +16,7 @@ set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
 mkdir -p "$runs" "$log"
-step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
-  echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
-  nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
-  echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
-prefill() {  # the cells published in results/NAME (with their policy) count as finished in $runs/NAME
-  local name=$1; [ -d "results/$name/cells" ] || return 0
-  for cell in results/"$name"/cells/*/; do
-    local dst="$runs/$name/cells/$(basename "$cell")"
-    [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
-    mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
-  done; }
+. cluster/background/queue_steps.sh  # step, prefill
 sweep() { local name=$1; shift; prefill "$name"
   step "sweep-$name" ars-dist sweep "configs/sweeps/$name.yaml" --out "$runs/$name" "$@"; }
 drl() {  # algo energy delay seed: train at that ω and training seed, then evaluate on the 25 test seeds

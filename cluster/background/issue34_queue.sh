@@ -13,10 +13,7 @@ set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
 mkdir -p "$runs" "$log"
-step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
-  echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
-  nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
-  echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
+. cluster/background/queue_steps.sh  # step, prefill
 for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual; do
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done

@@ -17,17 +17,7 @@ set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
 mkdir -p "$runs" "$log"
-step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
-  echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
-  nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
-  echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
-prefill() {  # the cells published in results/NAME (with their policy) count as finished in $runs/SWEEP
-  local name=$1 sweep=$2; [ -d "results/$name/cells" ] || return 0
-  for cell in results/"$name"/cells/*/; do
-    local dst="$runs/$sweep/cells/$(basename "$cell")"
-    [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
-    mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
-  done; }
+. cluster/background/queue_steps.sh  # step, prefill
 # The sweep runs 2 cells at a time (parallel: 2 in its file) and the reference is a third process beside
 # them: three share 2 cores, so the wall times of this queue are not a speed comparison (tools/peers is).
 copy_seeds() {  # results/NAME/**/seed=N.json count as finished in $runs/NAME

@@ -93,10 +93,11 @@ class LaneKeeper:
                 sim.vehicle.setLaneChangeMode(vid, PLATOON_MODE)
                 self._moded.add(vid)
         beside = self._beside(on_road) if len(on_road) > 1 else set()
-        for vid in beside - self._held.keys():
+        # sorted: the calls go to SUMO in one order whatever the process's string hashing
+        for vid in sorted(beside - self._held.keys()):
             self._held[vid] = sim.vehicle.getLaneChangeMode(vid)
             sim.vehicle.setLaneChangeMode(vid, HELD_MODE)
-        for vid in self._held.keys() - beside:
+        for vid in sorted(self._held.keys() - beside):
             mode = self._held.pop(vid)
             if vid in present:
                 sim.vehicle.setLaneChangeMode(vid, mode)
