@@ -6,6 +6,7 @@
 #   git clone REPO CLONE && cd CLONE && git checkout COMMIT && python3 -m venv .venv && . .venv/bin/activate \
 #     && pip install -e '.[ppo]'
 #   setsid nohup cluster/background/issue32_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
+#   (LANE=b in the environment: lane B alone)
 #
 # Lane A (ARS, two cells at a time on the pool): the residual class's α on the validation seeds, the linear
 # and the residual policy at 5 training seeds at ω 1/6, 1/1, 6/1, the headline on 100 fresh test seeds,
@@ -35,6 +36,8 @@ lane_b() {
     --controllers ppo-dr --episodes 25 --json "$runs/table3_drl/ppo-w6-1-s1/eval.json"
   for s in 1 2; do drl ppo 1.0 6.0 $s; drl ppo 1.0 1.0 $s; done; drl ppo 6.0 1.0 2
   for s in 1 2; do drl ddpg 1.0 6.0 $s; drl ddpg 1.0 1.0 $s; drl ddpg 6.0 1.0 $s; done; }
+# LANE=b runs lane B alone (one process): the deep-RL seeds, when the ARS lane has nothing left to run
+[ "${LANE:-}" = b ] && { lane_b; exit; }
 
 sweep alpha_residual
 sweep seeds5_linear    # published: its cells are read back (its seeds 0–2 were table3's cells)
