@@ -336,7 +336,8 @@ def missing_policies(root: Path) -> dict[str, list[str]]:
     missing: dict[str, list[str]] = {}
     for results in sorted(root.glob("results/**/results.json")):
         for cell in json.loads(results.read_text())["cells"]:
-            if "ars" in cell["controllers"] and not (results.parent / "cells" / cell["cell"] / "policy.npz").is_file():
+            policy = "policy_best.npz" if cell.get("policy") == "best" else "policy.npz"  # the θ it evaluated
+            if "ars" in cell["controllers"] and not (results.parent / "cells" / cell["cell"] / policy).is_file():
                 missing.setdefault(str(results.parent.relative_to(root)), []).append(cell["cell"])
     for doc_path in sorted(root.glob("results/**/*.json")):  # every `ars-dist eval --json` document
         doc = json.loads(doc_path.read_text())

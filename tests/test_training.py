@@ -98,6 +98,39 @@ def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path
     assert best.stats.count == stopped.stats.count
 
 
+def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) -> None:
+    """Sweep key `policy: best`: the cell evaluates policy_best.npz (the peak of the validation return), says
+    so in result.json, and its return is that θ's on the same seeds; `policy: final` evaluates policy.npz."""
+    import json
+    import threading
+
+    from ars_dist.experiments import evaluation
+    from ars_dist.experiments.sweep_grid import Cell
+    from ars_dist.experiments.sweep_run import run_cell
+    from ars_dist.store.run_files import load_policy
+
+    config = Config().replace(**{
+        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 12, "ars.directions": 4,
+        "ars.top_directions": 2, "ars.step_size": 1.0, "ars.noise": 0.05, "eval.every": 1, "eval.episodes": 2,
+        "logging.mcap": "none"})
+    pool = WorkerPool(config, 2)
+    try:
+        found = {policy: run_cell(pool, Cell("seed=0", {"seed": 0}, config), tmp_path / policy, {},
+                                  threading.Lock(), ["ars"], policy=policy) for policy in ("best", "final")}
+        run = tmp_path / "best" / "cells" / "seed=0" / "run"
+        best = load_policy(run / "policy_best.npz")
+        mean, std = best.stats.mean_std()
+        by_hand = evaluation.evaluate(pool, ["ars"], found["best"]["seeds"], (best.theta, mean, std))["ars"]
+    finally:
+        pool.shutdown()
+    returns = [json.loads(line)["eval_return"] for line in (run / "metrics.jsonl").open()]
+    assert found["best"]["policy"] == "best" and found["best"]["policy_iteration"] == 1 + int(np.argmax(returns))
+    assert found["best"]["policy_iteration"] < 12
+    assert found["best"]["controllers"]["ars"]["return"] == by_hand["return"]
+    assert found["final"]["policy"] == "final" and found["final"]["policy_iteration"] == 12
+    assert found["final"]["controllers"]["ars"]["return"] < found["best"]["controllers"]["ars"]["return"]
+
+
 def _ars_by_hand(config: Config) -> np.ndarray:
     """Algorithm 1 / V1 by hand, in this process, from the paper's text: iteration j acts with θ_j ± νδ on
     the state normalised by the mean and std of every state met in iterations < j (σ_0 = 0, Σ_0 = I; V1:

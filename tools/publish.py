@@ -1,7 +1,8 @@
 """Copy a finished sweep's small files into `results/NAME`, all or nothing.
 
 `python -m tools.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
-config, result (with its own provenance) and final policy, the report figures — no checkpoints, no MCAP.
+config, result (with its own provenance) and final policy (and best, where it has one), the report figures —
+no checkpoints, no MCAP.
 The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
 an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
 against it).
@@ -21,7 +22,7 @@ from pathlib import Path
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
 
-CELL_FILES = ("run/config.yaml", "run/policy.npz", "result.json")
+CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "result.json")
 
 
 def publish(sweep_dir: Path, dest: Path) -> None:

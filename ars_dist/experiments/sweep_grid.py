@@ -39,6 +39,9 @@ class Sweep:
     # label → dotted overrides: every cell's policy (and the baselines) also evaluated with them, e.g. one
     # policy trained over scenario.contexts evaluated in each fixed context
     evaluate_in: dict[str, dict[str, Any]] | None = None
+    # the θ each cell evaluates: final (policy.npz) or best (policy_best.npz, the best validation return of
+    # the training's eval.every evaluations; the final θ where none ran)
+    policy: str = "final"
 
     def summary(self, out: Path, finished: int) -> dict[str, Any]:
         """What a dry run prints."""
@@ -85,6 +88,7 @@ class SweepFile(BaseModel):
     parallel: int = PydanticField(2, ge=1, le=1000)
     split: Literal["test", "validation"] = "test"
     evaluate_in: dict[str, dict[str, Any]] = {}
+    policy: Literal["final", "best"] = "final"
 
     @field_validator("name")
     @classmethod
@@ -157,4 +161,4 @@ def load_sweep(path: Path, overrides: list[str] | None = None, grid: list[str] |
         except ConfigError as err:
             raise ConfigError(f"{path}: evaluate_in {label}: {err}") from None
     return Sweep(spec.name or path.stem, base, cells, list(spec.controllers), spec.parallel, spec.split,
-                 dict(spec.evaluate_in) or None)
+                 dict(spec.evaluate_in) or None, spec.policy)

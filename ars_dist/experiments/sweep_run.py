@@ -56,7 +56,7 @@ def _evaluate(pool: WorkerPool, config: Config, controllers: list[str], seeds: l
 
 def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any], lock: threading.Lock,
              controllers: list[str], stop: threading.Event | None = None, split: str = "test",
-             evaluate_in: dict[str, dict[str, Any]] | None = None) -> dict[str, Any]:
+             evaluate_in: dict[str, dict[str, Any]] | None = None, policy: str = "final") -> dict[str, Any]:
     cell_dir = SweepDir(out).cell(cell.cell_id)
     result_path = cell_dir / "result.json"
     if result_path.exists():
@@ -77,8 +77,15 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     run = RunDir.create(run_path, cell.config)
     state = train(cell.config, pool, run, check)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
-    mean, std = state.stats.mean_std()
-    params = (state.theta, mean, std)
+    chosen = {}
+    if policy == "best" and state.best_eval is not None:
+        chosen = {"policy": "best", "policy_iteration": state.best_eval["iteration"]}
+        theta, stats = state.best_theta, state.best_stats
+    else:
+        chosen = {"policy": "final", "policy_iteration": state.iteration}
+        theta, stats = state.theta, state.stats
+    mean, std = stats.mean_std()
+    params = (theta, mean, std)
     results = _evaluate(pool, cell.config, controllers, seeds, params, baselines, lock)
     extra = {}
     if evaluate_in:  # the same policy and seeds in each named setting (e.g. one fixed context each)
@@ -88,7 +95,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
                                              baselines, lock)}
             for label, overrides in evaluate_in.items()}
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "split": split, "seeds": seeds, "controllers": results, **extra,
+              "split": split, "seeds": seeds, **chosen, "controllers": results, **extra,
               "learning_curve": run.learning_curve(),
               # per cell: a sweep resumed at a later commit keeps what made each cell
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
@@ -106,7 +113,7 @@ def run(sweep: Sweep, pool: WorkerPool, out: Path) -> list[dict[str, Any]]:
     stop = threading.Event()
     executor = ThreadPoolExecutor(max_workers=sweep.parallel)
     futures = [executor.submit(run_cell, pool, cell, out, baselines, lock, sweep.controllers, stop, sweep.split,
-                               sweep.evaluate_in) for cell in sweep.cells]
+                               sweep.evaluate_in, sweep.policy) for cell in sweep.cells]
     try:
         results = [f.result() for f in futures]
     except BaseException:

@@ -14,4 +14,5 @@ prefill() {
     local dst="$runs/$sweep/cells/$(basename "$cell")"
     [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
     mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
+    [ -e "$cell/policy_best.npz" ] && cp -p "$cell/policy_best.npz" "$dst/run/"
   done; }
