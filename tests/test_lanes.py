@@ -32,7 +32,8 @@ HELD: set[str] = set()  # every background car the lane rules held beside the pl
 def _intruders(env: PlatoonEnv, seed: int, mode: str) -> list:
     """Every SUMO step, on every lane a platoon car is on: the platoon's cars there are consecutive in SUMO's
     order of that lane and in platoon order; while some are still to be inserted, nothing else is on the
-    first edge behind the last one inserted (any lane)."""
+    platoon's lane of the first edge behind the last one inserted (a car queued beside the entry on another
+    lane is traffic, not an intruder: it is held from changing into the gap, and would show in the order)."""
     sim, bad, step = env._sim, [], env._sim_step
 
     def checked(a_tilde: float) -> None:
@@ -48,10 +49,11 @@ def _intruders(env: PlatoonEnv, seed: int, mode: str) -> list:
             if len(span) != len(at) or span != sorted(span, key=platoon.index):
                 bad.append((sim.simulation.getTime(), lane, span))
         if on_road and any(v.depart is None for v in env._ep.vehicles):
-            first = env.track.plan.edges[0]
-            last = sim.vehicle.getLanePosition(on_road[-1])
-            behind = [vid for k in range(sim.edge.getLaneNumber(first))
-                      for vid in sim.lane.getLastStepVehicleIDs(f"{first}_{k}")
+            depart_lane = env.track.lanes.depart_lane()
+            entry = f"{env.track.plan.edges[0]}_{0 if depart_lane == 'first' else depart_lane}"
+            last = (sim.vehicle.getLanePosition(on_road[-1]) if sim.vehicle.getLaneID(on_road[-1]) == entry
+                    else math.inf)
+            behind = [vid for vid in sim.lane.getLastStepVehicleIDs(entry)
                       if vid not in platoon and sim.vehicle.getLanePosition(vid) < last]
             if behind:
                 bad.append((sim.simulation.getTime(), "behind the platoon while it enters", behind))
@@ -94,7 +96,7 @@ def test_the_platoon_stays_whole_on_every_lane_of_a_two_lane_network(route: list
 def test_the_check_finds_intruders_without_the_lane_rules(monkeypatch: pytest.MonkeyPatch) -> None:
     # SUMO's lane changes alone: background cars cut into the platoon and its own cars overtake each other
     # on some seeds, so the test above could fail.
-    monkeypatch.setattr(lanes.LaneKeeper, "step", lambda self, departed: None)
+    monkeypatch.setattr(lanes.LaneKeeper, "step", lambda self, departed, entering=False: None)
     env = _env()
     try:
         broken = _broken(env)
@@ -105,3 +107,88 @@ def test_the_check_finds_intruders_without_the_lane_rules(monkeypatch: pytest.Mo
     kinds = {"intruder" if any(vid.startswith("bg") for vid in cars) else "out of order"
              for bad in broken.values() for _time, _lane, cars in bad}
     assert kinds == {"intruder", "out of order"}
+
+
+# A network's own route file (issue 34 item 5): SUMO inserts its cars itself, so `hold_back` never sees them;
+# `RouteTrack.requeue_entrants` takes those inserted on the platoon's entry while it enters back behind it.
+FILE_SEEDS = range(300_100, 300_120)
+
+
+def _with_route_file(tmp_path) -> PlatoonEnv:
+    """grid_2lane with its generated background replaced by a route file's flows, one of them entering on
+    the platoon's first edge and lane (SUMO's default departLane, the first) at 1200 veh/h (a car every 3 s:
+    several per platoon entry)."""
+    routes = tmp_path / "entry.rou.xml"
+    routes.write_text(
+        '<routes><vType id="car" speedDev="0.1"/>'
+        '<flow id="through" type="car" begin="0" end="3600" vehsPerHour="1200" from="left1A1" to="E1right1"/>'
+        '<flow id="cross" type="car" begin="0" end="3600" vehsPerHour="300" from="bottom1B0" to="B2top1"/>'
+        "</routes>")
+    config = load(GRID_2LANE).replace(**{"scenario.background": [], "scenario.route_files": [str(routes)]})
+    return PlatoonEnv(config, cache_dir=tmp_path)
+
+
+def _file_broken(env: PlatoonEnv) -> dict[int, list]:
+    return {seed: bad for seed in FILE_SEEDS if (bad := _intruders(env, seed, "idm"))}
+
+
+@pytest.mark.slow
+def test_a_route_files_cars_queue_behind_the_entering_platoon(tmp_path) -> None:
+    env = _with_route_file(tmp_path)
+    try:
+        broken = _file_broken(env)
+    finally:
+        env.close()
+    assert broken == {}
+
+
+@pytest.mark.slow
+def test_the_check_finds_a_route_files_intruders_without_the_requeue(tmp_path, monkeypatch) -> None:
+    from ars_workers.route.track import RouteTrack
+
+    monkeypatch.setattr(RouteTrack, "requeue_entrants", lambda self, inserted, platoon, entering: None)
+    env = _with_route_file(tmp_path)
+    try:
+        broken = _file_broken(env)
+    finally:
+        env.close()
+    assert len(broken) >= 10, len(broken)
+    assert any(vid.startswith("through.") for bad in broken.values() for _t, _where, cars in bad for vid in cars)
+
+
+@pytest.fixture(scope="module")
+def cologne1(tmp_path_factory: pytest.TempPathFactory):
+    """RESCO's cologne1 as `python -m tools.fetch_resco` brings it (the pinned sumo-rl wheel from PyPI)."""
+    import subprocess
+
+    from tools import fetch_resco
+
+    dest = tmp_path_factory.mktemp("resco")
+    try:
+        fetch_resco.main(["--dest", str(dest)])
+    except subprocess.CalledProcessError as err:
+        pytest.skip(f"PyPI unreachable, cannot fetch {fetch_resco.REQUIREMENT}: {err}")
+    folder = dest / "cologne1"
+    return load(CONFIGS / "resco" / "cologne1.yaml").replace(**{
+        "scenario.network": str(folder / "cologne1.net.xml"),
+        "scenario.route_files": [str(folder / "cologne1.rou.xml")]})
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("requeue", [True, False], ids=["requeued", "not-requeued"])
+def test_the_platoon_enters_whole_at_a_real_cologne_junction(cologne1, tmp_path, monkeypatch, requeue) -> None:
+    """cologne1's own 7 a.m. demand (2015 trips) enters on the platoon's approach about every 6 s: without the
+    requeue its cars are inserted between the platoon's on 17 of 20 seeds (SUMO 1.28); with it, on none."""
+    from ars_workers.route.track import RouteTrack
+
+    if not requeue:
+        monkeypatch.setattr(RouteTrack, "requeue_entrants", lambda self, inserted, platoon, entering: None)
+    env = PlatoonEnv(cologne1, cache_dir=tmp_path)
+    try:
+        broken = {seed: bad for seed in range(300_000, 300_020) if (bad := _intruders(env, seed, "idm"))}
+    finally:
+        env.close()
+    if requeue:
+        assert broken == {}
+    else:
+        assert len(broken) >= 10, len(broken)

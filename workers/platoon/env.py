@@ -357,7 +357,8 @@ class PlatoonEnv:
             if ep.ego_mode != "sumo_idm" and cav.depart is not None and vid not in self._arrived:
                 commanded = self._command_ego(a_tilde, link_state if index == 0 else self.track.link_state(cav), vid)
                 record = commanded if index == 0 else record
-        self.track.keep_lanes([v.vid for v in ep.vehicles if v.depart is not None])
+        departed = [v.vid for v in ep.vehicles if v.depart is not None]
+        self.track.keep_lanes(departed, entering=len(departed) < len(ep.vehicles))
         sim.simulationStep()
         ep.sumo_steps += 1
         now = sim.simulation.getTime()
@@ -366,6 +367,8 @@ class PlatoonEnv:
             if ep.vehicles[index].depart is not None and vid in arrived_now:
                 self._arrived.add(vid)
         departed_now = sim.simulation.getDepartedIDList()
+        entering = any(v.depart is None and v.vid not in departed_now for v in ep.vehicles)
+        self.track.requeue_entrants(departed_now, self.vehicle_ids, entering)
         self._account(now, link_state, set(departed_now))
         # Registered after accounting: like SUMO's battery device, energy counts from the step after
         # insertion (the insertion step's value is a nominal one at the depart speed).

@@ -58,8 +58,11 @@ class IntersectionTrack:
     def platoon_depart_lane(self) -> str:
         return "first"
 
-    def keep_lanes(self, departed: list[str]) -> None:
+    def keep_lanes(self, departed: list[str], entering: bool = False) -> None:
         """One lane per approach: nothing to keep."""
+
+    def requeue_entrants(self, inserted: Sequence[str], platoon: Sequence[str], entering: bool) -> None:
+        """Every background car is generated and held back already (`hold_back`)."""
 
     # ------------------------------------------------------------------ where a car is
     def start_distance(self, vid: str) -> float:

@@ -48,12 +48,17 @@ class Track(Protocol):
 
     def add_background(self, a: demand.Arrival) -> None: ...
 
+    def requeue_entrants(self, inserted: Sequence[str], platoon: Sequence[str], entering: bool) -> None:
+        """After a SUMO step: a car SUMO itself inserted on the platoon's entry while the platoon enters (a
+        route file's, which `hold_back` never sees) goes back behind the platoon; `entering`: some platoon
+        car is still to be inserted."""
+
     def platoon_depart_lane(self) -> str:
         """SUMO's departLane for the platoon's cars (all on one lane)."""
 
-    def keep_lanes(self, departed: list[str]) -> None:
+    def keep_lanes(self, departed: list[str], entering: bool = False) -> None:
         """Before each SUMO step, the road's lane rules for the platoon's `departed` cars (some may have
-        arrived since); a one-lane road has none."""
+        arrived since; `entering`: some are still to be inserted); a one-lane road has none."""
 
     def start_distance(self, vid: str) -> float:
         """Where a just-inserted car's front is along its trip."""

@@ -7,13 +7,15 @@ TraCI's lane-change mode, on the route's edges with more than one lane (a one-la
   there is one, and its cars make only the strategic changes their route needs (no speed-gain, keep-right
   or cooperative changes), so it stays on that lane;
 - a background car beside the platoon — on one of the route's edges, between the platoon's last and first
-  car — makes no change of its own until the platoon has passed it or it has passed the platoon (then it
-  gets its own mode back), so it cannot cut into a gap between two platoon cars. What SUMO itself does for
-  safety (and a car already on the platoon's lane) is untouched.
+  car, or back to the route's start while the platoon enters — makes no change of its own until the
+  platoon has passed it or it has passed the platoon (then it gets its own mode back), so it cannot cut
+  into a gap between two platoon cars. What SUMO itself does for safety (and a car already on the
+  platoon's lane) is untouched.
 
-The hold-back of arrivals at the entry already holds every lane of the platoon's first edge
-(`RouteTrack.hold_back`), the leader term is SUMO's leader on the CAV's own lane (`getLeader`), and the
-state's distances and the energy and delay accounting are along the route, whatever the lane.
+The hold-back of arrivals at the entry holds every lane of the platoon's first edge (`RouteTrack.hold_back`
+for the generated ones, `RouteTrack.requeue_entrants` for a route file's, which SUMO inserts itself), the
+leader term is SUMO's leader on the CAV's own lane (`getLeader`), and the state's distances and the energy
+and delay accounting are along the route, whatever the lane.
 """
 
 from __future__ import annotations
@@ -81,8 +83,10 @@ class LaneKeeper:
             self._depart_lane = str(lanes[0]) if lanes and sim.edge.getLaneNumber(edges[0]) > 1 else "first"
         return self._depart_lane
 
-    def step(self, departed: Iterable[str]) -> None:
-        """`departed`: the platoon's cars inserted so far (those that have arrived since are skipped)."""
+    def step(self, departed: Iterable[str], entering: bool = False) -> None:
+        """`departed`: the platoon's cars inserted so far (those that have arrived since are skipped);
+        `entering`: some are still to be inserted, so the gap behind the last one, back to the route's start,
+        is the platoon's too."""
         if not self.multi_lane:
             return
         sim = self._sim
@@ -92,7 +96,7 @@ class LaneKeeper:
             if vid not in self._moded:
                 sim.vehicle.setLaneChangeMode(vid, PLATOON_MODE)
                 self._moded.add(vid)
-        beside = self._beside(on_road) if len(on_road) > 1 else set()
+        beside = self._beside(on_road, entering) if len(on_road) > 1 or (on_road and entering) else set()
         # sorted: the calls go to SUMO in one order whatever the process's string hashing
         for vid in sorted(beside - self._held.keys()):
             self._held[vid] = sim.vehicle.getLaneChangeMode(vid)
@@ -102,12 +106,13 @@ class LaneKeeper:
             if vid in present:
                 sim.vehicle.setLaneChangeMode(vid, mode)
 
-    def _beside(self, platoon: list[str]) -> set[str]:
+    def _beside(self, platoon: list[str], entering: bool) -> set[str]:
         """Background cars on the route's multi-lane edges (and its junctions') between the platoon's last
-        and first car."""
+        and first car (from the route's start while the platoon enters: a car queued beside its entry could
+        otherwise change lane into the gap a platoon car is about to be inserted into)."""
         sim = self._sim
         positions = [self._route_pos(vid) for vid in platoon]
-        rear, front = min(positions), max(positions)
+        rear, front = (0.0 if entering else min(positions)), max(positions)
         members = set(platoon)
         out = set()
         for edge, start, length in self.multi_lane:

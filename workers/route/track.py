@@ -36,6 +36,8 @@ class RouteTrack:
         self._passed: dict[str, list[float]] = {}  # vehicle → the times it crossed each signal so far
         self._programs: dict[str, tuple[list[signal_plan.Phase], str]] = {}
         self.lanes = LaneKeeper(sim, self.plan, self.route_pos)
+        self._entry_window: tuple[float, float] | None = None  # while the platoon enters (`hold_back`)
+        self._requeued = 0
 
     def start_episode(self, scenario: Scenario, context: dict[str, Any]) -> None:
         self._passed = {}
@@ -45,8 +47,8 @@ class RouteTrack:
     def platoon_depart_lane(self) -> str:
         return self.lanes.depart_lane()
 
-    def keep_lanes(self, departed: list[str]) -> None:
-        self.lanes.step(departed)
+    def keep_lanes(self, departed: list[str], entering: bool = False) -> None:
+        self.lanes.step(departed, entering)
 
     # ------------------------------------------------------------------ demand
     def background(self, rng: np.random.Generator, until: float, prefix: str) -> list[demand.Arrival]:
@@ -54,12 +56,42 @@ class RouteTrack:
         return demand.poisson_arrivals(rng, streams, until, prefix)
 
     def hold_back(self, arrivals: list[demand.Arrival], start: float, end: float) -> list[demand.Arrival]:
+        self._entry_window = (start, end)
+        self._requeued = 0
         entering = frozenset(f.route_id for f in self.files.flows if f.entry == self.plan.edges[0])
         return demand.hold_back(arrivals, "", start, end, self.dt, routes=entering)
 
     def add_background(self, a: demand.Arrival) -> None:
         self._sim.vehicle.add(a.vid, a.route, typeID="bg", depart=repr(a.depart), departLane="best",
                               departPos="base", departSpeed="max")
+
+    def requeue_entrants(self, inserted: Sequence[str], platoon: Sequence[str], entering: bool) -> None:
+        """A car SUMO inserted on the platoon's first edge (any lane) while the platoon enters — from its
+        scheduled start until its last car is on the road, which can be later than scheduled when the
+        approach is queued back to its start — is taken off and queued behind the platoon as `hold_back`
+        queues the generated arrivals: the same id, type, route and lane, from the window's end (or the next
+        step), one step apart. These are a route file's cars, which SUMO inserts itself, and cars whose
+        insertion SUMO delayed into the window. SUMO inserts an edge's waiting cars in departure order, so a
+        requeued car waits behind a platoon car still waiting. It was on the road for one step; a platoon car
+        it blocked in that step is inserted one step later."""
+        if not inserted or self._entry_window is None:
+            return
+        sim, (start, end) = self._sim, self._entry_window
+        now = sim.simulation.getTime()
+        if not (start <= now < end or (start <= now and entering)):
+            return
+        for vid in inserted:
+            if vid in platoon or sim.vehicle.getRoadID(vid) != self.plan.edges[0]:
+                continue
+            route, vtype, lane = sim.vehicle.getRoute(vid), sim.vehicle.getTypeID(vid), sim.vehicle.getLaneIndex(vid)
+            route_id = f"requeued:{vid}"
+            if route_id not in sim.route.getIDList():
+                sim.route.add(route_id, list(route))
+            sim.vehicle.remove(vid)
+            depart = max(end, now + self.dt) + self._requeued * self.dt
+            sim.vehicle.add(vid, route_id, typeID=vtype, depart=repr(depart),
+                            departLane=str(lane), departPos="base", departSpeed="max")
+            self._requeued += 1
 
     # ------------------------------------------------------------------ where a car is on the route
     def route_pos(self, vid: str) -> float:
