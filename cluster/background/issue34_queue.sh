@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Issue 34 item 2's experiment: how much ARS (and IDM, GLOSA) lose to actuated signals against the same grid
-# run fixed-time — the sweeps configs/sweeps/grid_{fixed,actuated}_1to1{,_residual}.yaml (the linear and the
-# residual policy), one after the other, from a separate clone at a fixed commit, resumable (a sweep skips
-# its finished cells).
+# Issue 34's experiments, one after the other, from a separate clone at a fixed commit, resumable (a sweep
+# skips its finished cells; the published ones are prefilled): item 2, how much ARS (and IDM, GLOSA) lose to
+# actuated signals against the same grid run fixed-time (configs/sweeps/grid_{fixed,actuated}_1to1{,_residual}
+# .yaml, published); item 5, the residual policy on RESCO's real junctions (configs/sweeps/resco_*.yaml; the
+# networks come from PyPI with tools.fetch_resco).
 #
 #   git clone REPO CLONE && cd CLONE && python3 -m venv .venv && . .venv/bin/activate && pip install -e .
 #   setsid nohup cluster/background/issue34_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
@@ -14,6 +15,9 @@ clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
 mkdir -p "$runs" "$log"
 . cluster/background/queue_steps.sh  # step, prefill
-for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual; do
+step fetch-resco python -m tools.fetch_resco
+for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual \
+             resco_cologne1 resco_ingolstadt1; do
+  prefill "$sweep"
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done
