@@ -290,6 +290,45 @@ class Flow(_Section):
     """Poisson arrival rate of the flow (veh/h)."""
 
 
+class NetworkMember(_Section):
+    """One intersection of a network set (`scenario.networks`): a network with its platoon route, signals
+    and demand. A member file is a network config (its scenario section's network keys are used; the
+    platoon, vehicles and MDP are the set config's) or just those keys; paths are relative to it."""
+
+    name: str = Field(pattern=NAME_PATTERN.pattern)
+    """The member's name in results and in scenario.network_names (default: its file's stem)."""
+    network: str = Field(min_length=1)
+    """Its SUMO network (.net.xml)."""
+    route: list[str] | None = None
+    """The platoon's route as edge ids (or give origin and destination)."""
+    origin: str | None = None
+    """The platoon's first edge."""
+    destination: str | None = None
+    """The platoon's last edge."""
+    additional_files: list[str] = Field(default_factory=list)
+    """SUMO additional files (e.g. signal programs)."""
+    route_files: list[str] = Field(default_factory=list)
+    """SUMO route files of background traffic."""
+    background: list[Flow] = Field(default_factory=list)
+    """Background flows (seeded Poisson arrivals, origin → destination)."""
+    begin: float = Field(0.0, ge=0, le=604_800)
+    """The clock time its episodes start at (s), for route files at their own clock."""
+    speed_limit: float | None = Field(None, gt=0, le=70)
+    """V_max on this member (m/s); unset: the set config's scenario.speed_limit."""
+
+    def scenario_keys(self) -> dict[str, Any]:
+        """The scenario keys this member sets (dotted, for Config.replace)."""
+        keys = {f"scenario.{k}": getattr(self, k) for k in NETWORK_MEMBER_KEYS if k != "speed_limit"}
+        keys["scenario.background"] = [f.model_dump() for f in self.background]
+        if self.speed_limit is not None:
+            keys["scenario.speed_limit"] = self.speed_limit
+        return keys
+
+
+NETWORK_MEMBER_KEYS = ("network", "route", "origin", "destination", "additional_files", "route_files",
+                       "background", "begin", "speed_limit")
+
+
 class Scenario(_Section):
     lane_length: float = Field(500.0, gt=50, le=10000)
     """L, the length of each approach of the paper's intersection (m); the platoon's trip is accounted over it."""
@@ -333,6 +372,33 @@ class Scenario(_Section):
     contexts: Contexts | None = None
     """Scenario parameters drawn per episode from its seed (one policy for many conditions; the paper's intersection
     only)."""
+    networks: list[NetworkMember] | None = None
+    """A network set instead of one network: member files (or one folder of them, every *.yaml in it), relative to
+    the config file, read into the config when it loads; each episode draws one member from its seed."""
+    network_names: list[str] | None = None
+    """With networks: the members episodes draw from, by name (unset: all); e.g. the training intersections of a set,
+    or one member to evaluate on."""
+
+    def _check_network_set(self, user_keys: tuple[str, ...]) -> None:
+        given = [k for k in ("network", "corridor", *user_keys) if getattr(self, k)]
+        if given:
+            raise ValueError(f"networks (a network set) and {given[0]} exclude each other: each member names its own")
+        if not self.networks:
+            raise ValueError("networks must name at least one member")
+        names = [m.name for m in self.networks]
+        twice = next((n for n in names if names.count(n) > 1), None)
+        if twice is not None:
+            raise ValueError(f"networks: two members are named {twice!r}; names must differ")
+        unknown = [n for n in self.network_names or [] if n not in names]
+        if unknown:
+            raise ValueError(f"network_names: {unknown[0]!r} is not a member of scenario.networks ({', '.join(names)})")
+        if self.network_names is not None and not self.network_names:
+            raise ValueError("network_names must name at least one member (or leave it unset for all)")
+        for m in self.networks:
+            if m.route is not None and (m.origin or m.destination):
+                raise ValueError(f"networks member {m.name}: route and origin/destination exclude each other")
+            if m.route is None and not (m.origin and m.destination):
+                raise ValueError(f"networks member {m.name}: give route (edge ids) or origin and destination")
 
     def free_flow_bound_s(self) -> float | None:
         """The platoon's free-flow time to its last stop line where the config alone tells it (the paper's
@@ -346,14 +412,24 @@ class Scenario(_Section):
     @property
     def kind(self) -> str:
         """intersection (the paper's), corridor or network."""
-        return "corridor" if self.corridor is not None else "network" if self.network is not None else "intersection"
+        return ("corridor" if self.corridor is not None else
+                "network" if self.network is not None or self.networks is not None else "intersection")
+
+    def drawn_members(self) -> list[NetworkMember]:
+        """The network set's members episodes draw from (scenario.network_names, or all), in set order."""
+        members = self.networks or []
+        return [m for m in members if self.network_names is None or m.name in self.network_names]
 
     @model_validator(mode="after")
     def _check(self) -> Scenario:
         if self.corridor is not None and self.network is not None:
             raise ValueError("corridor and network exclude each other: give one")
         user_keys = ("route", "origin", "destination", "additional_files", "route_files", "background")
-        if self.network is None:
+        if self.networks is not None:
+            self._check_network_set(user_keys)
+        elif self.network_names is not None:
+            raise ValueError("network_names needs scenario.networks (a network set)")
+        elif self.network is None:
             given = [k for k in user_keys if getattr(self, k)]
             if given:
                 raise ValueError(f"{given[0]} needs scenario.network (a .net.xml)")
@@ -805,6 +881,7 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Config:
     for key, value in parse_overrides(overrides or []).items():
         _set_dotted(data, key, value)
     _resolve_scenario_paths(data, path.parent)
+    _read_network_set(data, path.parent)
     return from_dict(data)
 
 
@@ -830,6 +907,48 @@ def _resolve_scenario_paths(data: dict[str, Any], folder: Path) -> None:
             scenario[key] = [absolute(v) for v in value]
         elif value is not None:
             scenario[key] = absolute(value)
+
+
+def _read_network_set(data: dict[str, Any], folder: Path) -> None:
+    """scenario.networks as written (a folder, or a list of member files and inline members) → the list of
+    members, each with its paths absolute and a name, read into the config (so a run's saved config holds
+    its whole set and its hash changes when a member does)."""
+    scenario = data.get("scenario")
+    if not isinstance(scenario, dict) or scenario.get("networks") is None:
+        return
+    given = scenario["networks"]
+    items = [given] if isinstance(given, str) else given
+    if not isinstance(items, list):
+        raise ConfigError("scenario.networks: give a folder, or a list of member files or mappings")
+    members: list[Any] = []
+    for item in items:
+        if not isinstance(item, str):
+            members.append(_member_paths(item, folder) if isinstance(item, dict) else item)
+            continue
+        where = Path(item) if Path(item).is_absolute() else folder / item
+        if where.is_dir():
+            files = sorted(where.glob("*.yaml"))
+            if not files:
+                raise ConfigError(f"scenario.networks: no *.yaml member file in {where}")
+        elif where.is_file():
+            files = [where]
+        else:
+            raise ConfigError(f"scenario.networks: {where} is neither a member file nor a folder")
+        for file in files:
+            raw = read_yaml(file, "network member")
+            section = raw.get("scenario", raw) if isinstance(raw, dict) else None
+            if not isinstance(section, dict):
+                raise ConfigError(f"scenario.networks: {file} must be a YAML mapping (a network config or its keys)")
+            member = {k: section[k] for k in NETWORK_MEMBER_KEYS if k in section}
+            member["name"] = file.stem
+            members.append(_member_paths(member, file.parent))
+    scenario["networks"] = members
+
+
+def _member_paths(member: dict[str, Any], folder: Path) -> dict[str, Any]:
+    holder = {"scenario": dict(member)}
+    _resolve_scenario_paths(holder, folder)
+    return holder["scenario"]
 
 
 def dump_yaml(config: Config) -> str:

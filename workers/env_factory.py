@@ -10,6 +10,7 @@ from ars_workers.env_protocol import EnvFactory, EnvFactoryError
 
 if TYPE_CHECKING:
     from ars_workers.platoon.env import PlatoonEnv
+    from ars_workers.route.network_set import NetworkSetEnv
 
 
 DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
@@ -18,9 +19,13 @@ DEFAULT_ENV = "ars_workers.platoon.env:PlatoonEnv"
 GYMNASIUM_PREFIX = "gymnasium:"
 
 
-def platoon_env(config: Any) -> PlatoonEnv:
+def platoon_env(config: Any) -> PlatoonEnv | NetworkSetEnv:
     """The platoon env on the config's track: the paper's intersection, or a route through several signals
-    (a corridor or the user's network)."""
+    (a corridor or the user's network); on a network set, one such env per member."""
+    if config.scenario.networks is not None:
+        from ars_workers.route.network_set import NetworkSetEnv
+
+        return NetworkSetEnv(config)
     from ars_workers.platoon.env import PlatoonEnv
 
     return PlatoonEnv(config)
@@ -68,7 +73,15 @@ def _check_scenario(config: Any) -> None:
     try:
         if config.scenario.vehicles.has_combustion:
             check_emission_class(config.scenario)
-        if config.scenario.kind == "network":
+        if config.scenario.networks is not None:
+            from ars_workers.route.network_set import member_config
+
+            for member in config.scenario.networks:
+                try:
+                    check(member_config(config, member.name).scenario, config.mdp)
+                except ScenarioError as err:
+                    raise ScenarioError(f"scenario.networks member {member.name}: {err}") from None
+        elif config.scenario.kind == "network":
             check(config.scenario, config.mdp)
     except ScenarioError as err:
         raise EnvFactoryError(str(err)) from None

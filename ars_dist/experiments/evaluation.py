@@ -78,6 +78,7 @@ def _episode(info: dict[str, Any]) -> dict[str, Any]:
         "ended_by": info.get("ended_by"),
         "vehicles": [{k: v[k] for k in (*VEHICLE_KEYS, "stops", "stopped_s", "powertrain", "fuel_g", "co2_g") if k in v}
                      for v in info.get("vehicles", [])],
+        **({"network": info["network"]} if "network" in info else {}),  # a network set's member
     }
 
 

@@ -53,6 +53,8 @@ def _cell_id(values: dict[str, Any]) -> str:
     def text(value: Any) -> str:
         if isinstance(value, dict):
             return "-".join(f"{k}{v}" for k, v in value.items())
+        if isinstance(value, list):  # e.g. scenario.network_names: [16] → network_names=16
+            return "+".join(text(v) for v in value)
         return str(value)
 
     parts = [f"{key.split('.')[-1]}={text(value)}" for key, value in values.items()]

@@ -134,7 +134,8 @@ def load_policy(path: Path) -> PolicySnapshot:
 def input_files(config: Config) -> list[str]:
     """The files a config names, whose contents a run depends on (its sha256 covers only their paths)."""
     sc = config.scenario
-    return [p for p in (sc.network, *sc.additional_files, *sc.route_files) if p]
+    members = [(m.network, *m.additional_files, *m.route_files) for m in sc.networks or []]
+    return [p for p in (sc.network, *sc.additional_files, *sc.route_files, *(f for m in members for f in m)) if p]
 
 
 def input_digests(config: Config) -> dict[str, str | None]:

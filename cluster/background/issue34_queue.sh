@@ -3,7 +3,8 @@
 # skips its finished cells; the published ones are prefilled): item 2, how much ARS (and IDM, GLOSA) lose to
 # actuated signals against the same grid run fixed-time (configs/sweeps/grid_{fixed,actuated}_1to1{,_residual}
 # .yaml, published); item 5, the residual policy on RESCO's real junctions (configs/sweeps/resco_*.yaml; the
-# networks come from PyPI with tools.fetch_resco).
+# networks come from PyPI with tools.fetch_resco); item 3, one policy over a network set against specialists
+# on held-out intersections (configs/sweeps/intersections_*.yaml).
 #
 #   git clone REPO CLONE && cd CLONE && python3 -m venv .venv && . .venv/bin/activate && pip install -e .
 #   setsid nohup cluster/background/issue34_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
@@ -17,7 +18,7 @@ mkdir -p "$runs" "$log"
 . cluster/background/queue_steps.sh  # step, prefill
 step fetch-resco python -m tools.fetch_resco
 for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual \
-             resco_cologne1 resco_ingolstadt1; do
+             resco_cologne1 resco_ingolstadt1 intersections_generalist intersections_specialists; do
   prefill "$sweep"
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done

@@ -2,8 +2,9 @@
 policy is trained over many traffic conditions. Pure: numpy and the config, no SUMO.
 
 The draw uses its own stream of the episode seed (child 2 of its SeedSequence; children 0 and 1 are
-the pre-load time and the background arrivals), so a context is the same on every worker, after a
-resume, and for both rollouts of an antithetic pair — and adding contexts changes no other draw.
+the pre-load time and the background arrivals, child 3 a network set's member), so a context is the same
+on every worker, after a resume, and for both rollouts of an antithetic pair — and adding contexts changes
+no other draw.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import numpy as np
 from ars_dist.config import Scenario
 
 CONTEXT_STREAM = 2
+NETWORK_STREAM = 3  # the network-set member (its own stream: a set changes no other draw)
 
 
 def draw(seed: int, scenario: Scenario) -> dict[str, Any]:
@@ -49,3 +51,9 @@ def apply(scenario: Scenario, context: dict[str, Any]) -> Scenario:
         data["platoon"]["hdvs"] = context["hdvs"]
     return Scenario.model_validate(data)
 
+
+
+def draw_member(seed: int, count: int) -> int:
+    """The index of episode `seed`'s member among the `count` a network set draws from (uniform)."""
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(NETWORK_STREAM,)))
+    return int(rng.integers(count))
