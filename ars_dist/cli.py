@@ -169,6 +169,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
     results, doc = eval_run.run(plan, pool, args.target)
     _write_json(args.json_out, doc)
     print(evaluation.markdown_table(results))
+    for name, per_member in evaluation.by_network(results).items():  # a network set: each member's episodes
+        print(f"\nnetwork {name}:\n{evaluation.markdown_table(per_member)}")
     return EXIT_OK
 
 

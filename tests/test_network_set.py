@@ -111,6 +111,13 @@ def test_theta_is_bit_identical_on_1_and_2_workers_over_a_network_set(ray_local,
     # evaluation names each episode's member, the one its seed draws
     assert [e["network"] for e in found["idm"]["episodes"]] == [SMALL[draw_member(s, 2)] for s in seeds]
     assert [e["network"] for e in found["ars"]["episodes"]] == [e["network"] for e in found["idm"]["episodes"]]
+    members = evaluation.by_network(found)  # eval's per-member tables: each member's own episodes
+    drawn = [SMALL[draw_member(s, 2)] for s in seeds]
+    assert {name: len(per["idm"]["episodes"]) for name, per in members.items()} == \
+        {name: drawn.count(name) for name in dict.fromkeys(drawn)}
+    for name, per in members.items():
+        own = [e["return"] for e in found["ars"]["episodes"] if e["network"] == name]
+        assert per["ars"]["return"] == pytest.approx(sum(own) / len(own), rel=1e-12)
 
 
 def test_the_shipped_intersections_are_what_the_generator_makes(tmp_path: Path) -> None:

@@ -157,9 +157,26 @@ def evaluate(
     return summarise_by_controller(controllers, infos)
 
 
+def by_network(results: dict[str, dict[str, Any]]) -> dict[str, dict[str, dict[str, Any]]]:
+    """On a network set: per member (in the order first met), each controller's summary over the episodes
+    that member ran (their seeds drew it); empty when the episodes name no member."""
+    names = list(dict.fromkeys(e["network"] for res in results.values() for e in res["episodes"] if "network" in e))
+    out = {}
+    for name in names:
+        out[name] = {c: summarise([e for e in res["episodes"] if e.get("network") == name])
+                     for c, res in results.items()}
+        improvement(out[name])
+    return out
+
+
 def report(config: Config, seeds: list[int], results: dict[str, dict[str, Any]]) -> dict[str, Any]:
-    """The `eval --json` document of DESIGN §6."""
-    return {"config_sha256": config.sha256(), "seeds": seeds, "controllers": results, "config": config.to_dict()}
+    """The `eval --json` document of DESIGN §6 (with `by_network` on a network set)."""
+    doc = {"config_sha256": config.sha256(), "seeds": seeds, "controllers": results, "config": config.to_dict()}
+    members = by_network(results)
+    if members:
+        doc["by_network"] = {name: {c: {k: v for k, v in res.items() if k != "episodes"} for c, res in per.items()}
+                             for name, per in members.items()}
+    return doc
 
 
 def signed(mean: float | None, ci: float | None, digits: int = 2) -> str:
