@@ -691,7 +691,8 @@ class Checkpoint(_Section):
 
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
 HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0,
-                         "ars.normalize": True, "workers.clip_actions": True}
+                         "ars.normalize": True, "workers.clip_actions": True, "scenario.networks": None,
+                         "scenario.network_names": None}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:
@@ -766,7 +767,7 @@ class Config(_Section):
             parent = data
             for part in section.split("."):
                 parent = parent[part]
-            if parent.get(key) == default:
+            if key in parent and parent[key] == default:
                 del parent[key]
         return data
 
