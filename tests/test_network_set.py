@@ -77,7 +77,7 @@ def test_the_member_is_a_function_of_the_episode_seed_alone() -> None:
         drawn = [first.member(s) for s in seeds]
         assert drawn == [second.member(s) for s in reversed(seeds)][::-1]  # order of use does not matter
         assert drawn == [SMALL[draw_member(s, 2)] for s in seeds]
-        assert 80 <= drawn.count("03") <= 120  # uniform: 100 ± 2σ of Binomial(200, ½)
+        assert 80 <= drawn.count("03") <= 120  # uniform: 100 ± 20 (≈ 2.8σ of Binomial(200, ½))
         # the episode runs on the drawn member's network: the platoon starts on that member's approach
         for seed in (100_000, 100_003):
             first.reset(seed, ego_mode="idm")
