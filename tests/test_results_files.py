@@ -264,7 +264,7 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
 
     sweep = REPO / "results" / "table3"
     cells = report.evaluated_at_weights(REPO / "results" / "table3_drl", "ppo-dr", sweep)
-    assert len(cells) == 15  # the committed PPO-DR column: one evaluation per ω; three seeds at 1/6, two at 1/1, 6/1
+    assert len(cells) == 16  # the committed PPO-DR column: one evaluation per ω; three seeds at 1/6, 1/1, two at 6/1
     doc = json.loads((REPO / "results" / "table3_drl" / "ppo-w6-1" / "eval.json").read_text())
     doc["seeds"] = doc["seeds"][1:] + [doc["seeds"][0] + 1000]  # other test seeds: not the same episodes
     (tmp_path / "w6-1").mkdir()
