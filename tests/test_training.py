@@ -71,6 +71,12 @@ def test_toy_env_reaches_its_known_optimum(ray_local, tmp_path: Path) -> None:
     assert final > 5e-3 * start
 
 
+# The toy env with α too large: the validation return peaks early, then falls (the best-θ tests below).
+PEAKING = {"workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 12, "ars.directions": 4,
+           "ars.top_directions": 2, "ars.step_size": 1.0, "ars.noise": 0.05, "eval.every": 1, "eval.episodes": 2,
+           "logging.mcap": "none"}
+
+
 def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path: Path) -> None:
     """A run whose validation return falls after an early peak (α too large for the toy env) keeps the peak's
     θ in policy_best.npz: the θ a shorter run that stops at the peak ends with, bit for bit."""
@@ -78,10 +84,7 @@ def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path
 
     from ars_dist.store.run_files import load_policy
 
-    config = Config().replace(**{
-        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 12, "ars.directions": 4,
-        "ars.top_directions": 2, "ars.step_size": 1.0, "ars.noise": 0.05, "eval.every": 1, "eval.episodes": 2,
-        "logging.mcap": "none"})
+    config = Config().replace(**PEAKING)
     pool = WorkerPool(config, 2)
     try:
         train(config, pool, RunDir.create(tmp_path / "long", config))
@@ -109,10 +112,7 @@ def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) 
     from ars_dist.experiments.sweep_run import run_cell
     from ars_dist.store.run_files import load_policy
 
-    config = Config().replace(**{
-        "workers.env": "ars_workers.examples.toy_env:make", "ars.iterations": 12, "ars.directions": 4,
-        "ars.top_directions": 2, "ars.step_size": 1.0, "ars.noise": 0.05, "eval.every": 1, "eval.episodes": 2,
-        "logging.mcap": "none"})
+    config = Config().replace(**PEAKING)
     pool = WorkerPool(config, 2)
     try:
         found = {policy: run_cell(pool, Cell("seed=0", {"seed": 0}, config), tmp_path / policy, {},

@@ -1,5 +1,5 @@
 # RESCO's ingolstadt1 (InTAS; fetch it first: python -m tools.fetch_resco): one real Ingolstadt junction as
-# netconvert made it, three- to five-lane approaches, its own 6-phase fixed-time program with a permissive
+# netconvert made it, two- to four-lane approaches, its own 6-phase fixed-time program with a permissive
 # green and its own demand (1716 trips, 4–5 p.m.) run at its own clock with scenario.begin. The platoon takes
 # the 144 m four-lane approach 201963537#1 through to 104012170, a route 366 of the file's trips take.
 # docs/scenarios.md "Real junctions".
