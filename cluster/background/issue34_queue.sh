@@ -9,6 +9,8 @@
 #   git clone REPO CLONE && cd CLONE && python3 -m venv .venv && . .venv/bin/activate && pip install -e .
 #   setsid nohup cluster/background/issue34_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
 #
+# SWEEPS="meter_quickstart meter_grid" runs only those, in that order (two queues side by side, one per core).
+#
 # Publish from the main checkout: python -m tools.publish RUNS/grid_fixed_1to1 results/grid_fixed_1to1 (and
 # the same for the other three).
 set -u
@@ -17,9 +19,9 @@ cd "$clone" && . .venv/bin/activate
 mkdir -p "$runs" "$log"
 . cluster/background/queue_steps.sh  # step, prefill
 step fetch-resco python -m tools.fetch_resco
-for sweep in grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual \
-             resco_cologne1 resco_ingolstadt1 intersections_generalist intersections_specialists \
-             meter_quickstart meter_grid; do
+all="grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual
+     resco_cologne1 resco_ingolstadt1 intersections_generalist intersections_specialists meter_quickstart meter_grid"
+for sweep in ${SWEEPS:-$all}; do
   prefill "$sweep"
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done
