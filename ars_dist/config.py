@@ -16,6 +16,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator, model_validator
 
 from ars_dist.errors import BadInput
+from ars_dist.file_digests import PATH_KEYS, by_content
 
 # Who drives the ego in an evaluation: the trained linear policy, or a baseline the env runs itself
 # (IDM as ARS's null action, GLOSA, SUMO's own IDM). Policy files of other libraries add their own labels.
@@ -772,8 +773,9 @@ class Config(_Section):
         return data
 
     def sha256(self) -> str:
-        """Hash of the canonical JSON of the resolved config (to_dict)."""
-        return hashlib.sha256(canonical_json(self.to_dict()).encode()).hexdigest()
+        """Hash of the canonical JSON of the resolved config (to_dict), its scenario files named by their
+        content, not their path (file_digests): the same run in another checkout has the same hash."""
+        return hashlib.sha256(canonical_json(by_content(self.to_dict())).encode()).hexdigest()
 
     def replace(self, **dotted: Any) -> Config:
         """A copy with dotted keys overridden, validated like a loaded file."""
@@ -886,9 +888,6 @@ def load(path: str | Path, overrides: list[str] | None = None) -> Config:
     return from_dict(data)
 
 
-SCENARIO_PATH_KEYS = ("network", "additional_files", "route_files")
-
-
 def _resolve_scenario_paths(data: dict[str, Any], folder: Path) -> None:
     """Relative scenario file paths → absolute, against the config file's folder (so a config and its
     network travel together, and the run folder's saved config still finds them)."""
@@ -900,7 +899,7 @@ def _resolve_scenario_paths(data: dict[str, Any], folder: Path) -> None:
         return str((folder / value).resolve()) if isinstance(value, str) and value and not Path(value).is_absolute() \
             else value
 
-    for key in SCENARIO_PATH_KEYS:
+    for key in PATH_KEYS:
         value = scenario.get(key)
         if any(isinstance(v, str) and "\x00" in v for v in (value if isinstance(value, list) else [value])):
             raise ConfigError(f"scenario.{key}: a file path cannot contain a NUL character")  # the OS refuses it

@@ -128,3 +128,24 @@ def test_unquoted_numbers_and_max_for_depart_speed(tmp_path: Path) -> None:
         path = tmp_path / "c.yaml"
         path.write_text(f"scenario: {{platoon: {{depart_speed: {text}}}}}\n")
         assert config_mod.load(path).scenario.platoon.depart_speed == expected
+
+
+def test_hash_names_scenario_files_by_content_not_path(tmp_path: Path) -> None:
+    """The same network config in another checkout has the same hash (a sweep resumed from another clone
+    keeps its cells); a byte changed in the network, or in one member of a network set, changes it."""
+    import shutil
+
+    for name in ("network_example", "intersections"):
+        shutil.copytree(CONFIGS / name, tmp_path / name)
+    shutil.copy(CONFIGS / "intersections.yaml", tmp_path / "intersections.yaml")
+    here = config_mod.load(CONFIGS / "network_example" / "grid.yaml")
+    there = config_mod.load(tmp_path / "network_example" / "grid.yaml")
+    assert here.scenario.network != there.scenario.network and here.sha256() == there.sha256()
+    set_here, set_there = (config_mod.load(c / "intersections.yaml") for c in (CONFIGS, tmp_path))
+    assert set_here.sha256() == set_there.sha256()
+    net = tmp_path / "network_example" / "grid.net.xml"
+    net.write_bytes(net.read_bytes().replace(b"<net ", b"<net  ", 1))
+    member = next((tmp_path / "intersections").glob("*.net.xml"))
+    member.write_bytes(member.read_bytes() + b"\n")
+    assert config_mod.load(net.with_name("grid.yaml")).sha256() != here.sha256()
+    assert config_mod.load(tmp_path / "intersections.yaml").sha256() != set_here.sha256()

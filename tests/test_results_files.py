@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import yaml
 
+from ars_dist import file_digests
 from ars_dist.config import canonical_json, from_dict
 from ars_dist.store import provenance
 from tools import publish, results_tables
@@ -58,10 +59,16 @@ def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:
     assert results_tables.render(kind, "doc.json", tmp_path).strip() != text.strip()
 
 
-def _sha(config: dict) -> str:
-    """The hash the run recorded, of the config as written (not re-resolved: a key added since, with its
-    default, must not make an old result look like another config)."""
-    return hashlib.sha256(canonical_json(config).encode()).hexdigest()
+def _shas(config: dict) -> set[str]:
+    """The hashes a run may have recorded, of the config as written (not re-resolved: a key added since,
+    with its default, must not make an old result look like another config): its scenario files named by
+    their content (since ars_dist.file_digests; the files found in this checkout under the same
+    configs/… path, so the network published is the one that ran), or by their path (results before)."""
+    def here(path: str) -> str:
+        return str(REPO / path[path.index("/configs/") + 1:]) if "/configs/" in path else path
+
+    return {hashlib.sha256(canonical_json(form).encode()).hexdigest()
+            for form in (config, file_digests.by_content(config, locate=here))}
 
 
 def _commit_exists(commit: str) -> bool:
@@ -77,7 +84,7 @@ def test_result_documents_name_their_commit_and_config(path: Path) -> None:
     # a deep-RL baseline's training.json (the module's name before the package layout was workers.drl_baseline)
     if prov["command"][:2] == ["python", "-m"] and prov["command"][2] in DRL_MODULES:
         from_dict(doc["config"])
-        assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
+        assert doc["config_sha256"] in _shas(doc["config"]) and doc["config_sha256"] == prov["config_sha256"]["config"]
         return
     if prov["command"][:3] in (["python", "-m", m] for m in ANALYSIS_MODULES):  # a document computed from a run
         return
@@ -88,7 +95,7 @@ def test_result_documents_name_their_commit_and_config(path: Path) -> None:
         assert doc["config_sha256"] == prov["config_sha256"]["config"]
         return
     from_dict(doc["config"])  # still a valid config for today's code
-    assert _sha(doc["config"]) == doc["config_sha256"] == prov["config_sha256"]["config"]
+    assert doc["config_sha256"] in _shas(doc["config"]) and doc["config_sha256"] == prov["config_sha256"]["config"]
 
 
 @pytest.mark.parametrize("path", _provenances(), ids=lambda p: str(p.relative_to(REPO)))
@@ -100,7 +107,7 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
     for cell in results["cells"]:
         config = yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text())
         resolved = from_dict(config)  # still a valid config for today's code
-        assert _sha(config) == cell["config_sha256"]
+        assert cell["config_sha256"] in _shas(config)
         # the sweep's own list: the config as stored, or as the code that resumed the sweep resolved it
         # (a cell finished before a config key was added keeps its file; the resumed sweep adds the default)
         assert prov["config_sha256"][cell["cell"]] in (cell["config_sha256"], resolved.sha256())

@@ -17,6 +17,7 @@ from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
 from ars_dist.errors import BadInput
+from ars_dist.file_digests import file_digest
 from ars_dist.store.run_lock import is_only_lock
 
 CONFIG_FILE = "config.yaml"
@@ -132,7 +133,7 @@ def load_policy(path: Path) -> PolicySnapshot:
 
 
 def input_files(config: Config) -> list[str]:
-    """The files a config names, whose contents a run depends on (its sha256 covers only their paths)."""
+    """The files a config names, whose contents a run depends on (and its sha256 names: file_digests)."""
     sc = config.scenario
     members = [(m.network, *m.additional_files, *m.route_files) for m in sc.networks or []]
     return [p for p in (sc.network, *sc.additional_files, *sc.route_files, *(f for m in members for f in m)) if p]
@@ -140,13 +141,7 @@ def input_files(config: Config) -> list[str]:
 
 def input_digests(config: Config) -> dict[str, str | None]:
     """sha256 of each file the config names (None for one that cannot be read)."""
-    out: dict[str, str | None] = {}
-    for name in input_files(config):
-        try:
-            out[name] = hashlib.sha256(Path(name).read_bytes()).hexdigest()
-        except OSError:
-            out[name] = None
-    return out
+    return {name: file_digest(name) for name in input_files(config)}
 
 
 def changed_inputs(run_dir: Path, config: Config) -> list[tuple[str, str | None, str | None]]:
