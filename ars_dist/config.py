@@ -673,6 +673,9 @@ class Eval(_Section):
     """Episodes of each evaluation (during training, and the default of ars-dist eval)."""
     seeds_from: int = Field(100000, ge=0, lt=2**31)
     """First seed of the evaluations during training: a validation seed."""
+    at_start: bool = False
+    """Also evaluate the starting θ (θ = 0: IDM, or a residual policy's base controller) before the first update,
+    so it competes for policy_best.npz: a run that never validates better than where it started keeps it."""
 
 
 class Logging(_Section):
@@ -693,7 +696,7 @@ class Checkpoint(_Section):
 # Keys added after results were published, at the default that reproduces them: left out of sha256().
 HASH_NEUTRAL_DEFAULTS = {"mdp.cut_delay": "paper", "scenario.begin": 0.0, "mdp.meter_after_line": 0.0,
                          "ars.normalize": True, "workers.clip_actions": True, "scenario.networks": None,
-                         "scenario.network_names": None}
+                         "scenario.network_names": None, "eval.at_start": False}
 
 
 def check_cut_delay(mdp: Mdp, scenario: Scenario, free_flow_s: float) -> None:

@@ -101,6 +101,29 @@ def test_policy_best_keeps_the_peak_of_the_validation_return(ray_local, tmp_path
     assert best.stats.count == stopped.stats.count
 
 
+def test_eval_at_start_keeps_the_starting_policy_when_training_never_beats_it(ray_local, tmp_path: Path) -> None:
+    """eval.at_start: θ = 0 competes for policy_best.npz. With α far too large every update lands far off
+    (the toy env's θ = 0 earns about −60), so the best is iteration 0's θ = 0; the training itself is the same
+    run bit for bit (the extra evaluation moves neither θ nor the statistics)."""
+    import json
+
+    from ars_dist.store.run_files import load_policy
+
+    config = Config().replace(**(PEAKING | {"ars.iterations": 3, "ars.step_size": 100.0}))
+    pool = WorkerPool(config, 2)
+    try:
+        runs = {at: train(c, pool, RunDir.create(tmp_path / str(at), c))
+                for at, c in ((False, config), (True, config.replace(**{"eval.at_start": True})))}
+    finally:
+        pool.shutdown()
+    returns = [json.loads(line)["eval_return"] for line in (tmp_path / "True" / "metrics.jsonl").open()]
+    best = load_policy(tmp_path / "True" / "policy_best.npz")
+    assert runs[True].best_eval["iteration"] == 0 and best.iteration == 0 and not best.theta.any()
+    assert -80 < runs[True].best_eval["return"] < -40 and max(returns) < runs[True].best_eval["return"]
+    assert runs[False].best_eval["iteration"] >= 1 and load_policy(tmp_path / "False" / "policy_best.npz").theta.any()
+    assert theta_sha256(runs[True].theta) == theta_sha256(runs[False].theta)
+
+
 def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) -> None:
     """Sweep key `policy: best`: the cell evaluates policy_best.npz (the peak of the validation return), says
     so in result.json, and its return is that θ's on the same seeds; `policy: final` evaluates policy.npz."""
