@@ -20,7 +20,8 @@ mkdir -p "$runs" "$log"
 . cluster/background/queue_steps.sh  # step, prefill
 step fetch-resco python -m tools.fetch_resco
 all="grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1to1_residual
-     resco_cologne1 resco_ingolstadt1 intersections_generalist intersections_specialists meter_quickstart meter_grid"
+     resco_cologne1 resco_ingolstadt1 intersections_generalist intersections_specialists meter_quickstart meter_grid
+     resco_ingolstadt1_at_start resco_cologne1_at_start"
 for sweep in ${SWEEPS:-$all}; do
   prefill "$sweep"
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
