@@ -369,6 +369,41 @@ def test_sigterm_exits_143_and_the_run_resumes_to_the_same_theta(tmp_path: Path)
     assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(calm.stdout)["theta_sha256"]
 
 
+@pytest.mark.slow
+def test_sigterm_to_the_whole_process_group_stops_a_sweep(tmp_path: Path) -> None:
+    """`kill -TERM -- -PGID` (a batch scheduler's cancel, a shell's job control) reaches the driver, the Ray
+    processes and the actors at once: the driver must stop with 143, not re-issue the dead actors' tasks to
+    a Ray that is going away (a sweep used to hang there for a minute, then die of Ray's lost GCS), and the
+    finished cell stays finished."""
+    sweep = tmp_path / "s.yaml"  # real SUMO: the signal lands inside an iteration of seconds
+    sweep.write_text(f"base: {CONFIGS / 'quickstart.yaml'}\nset: {{logging.mcap: none, eval.every: 0, "
+                     "workers.count: 2}\ngrid: {ars.iterations: [1, 100000]}\n"
+                     "controllers: [ars]\nparallel: 1\n")
+    ray_tmp = Path(tempfile.mkdtemp(prefix="r", dir="/tmp"))  # short: Ray's socket paths must fit 107 bytes
+    proc = subprocess.Popen([sys.executable, "-m", "ars_dist.cli", "sweep", str(sweep), "--out", "out"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path,
+                            start_new_session=True,
+                            env={**os.environ, "PYTHONPATH": str(REPO), "RAY_TMPDIR": str(ray_tmp)})
+    try:
+        metrics = tmp_path / "out" / "cells" / "iterations=100000" / "run" / "metrics.jsonl"
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and proc.poll() is None and (
+                not metrics.exists() or len(metrics.read_text().splitlines()) < 2):
+            time.sleep(0.2)
+        assert proc.poll() is None and metrics.exists(), "the second cell did not start"
+        os.killpg(proc.pid, signal.SIGTERM)
+        assert proc.wait(timeout=120) == 143
+        assert "terminated (SIGTERM)" in proc.stderr.read()
+        assert (tmp_path / "out" / "cells" / "iterations=1" / "result.json").exists()
+        again = _cli("sweep", str(sweep), "--out", "out", "--dry-run", cwd=tmp_path)
+        assert json.loads(again.stdout)["finished"] == 1, again.stderr
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+        shutil.rmtree(ray_tmp, ignore_errors=True)
+
+
 def test_a_diverging_update_stops_the_run_keeping_the_last_finite_theta(tmp_path: Path) -> None:
     config = _toy_config(tmp_path, iterations=20, step_size=100)
     data = yaml.safe_load(config.read_text())

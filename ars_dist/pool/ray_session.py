@@ -25,7 +25,13 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, handled like Ctrl-C: the same clean-up paths run (a KeyboardInterrupt subclass)."""
 
 
+# Set on SIGTERM: a signal sent to the whole process group kills the actors and Ray's own processes at the
+# same moment, and the threads still dispatching (a sweep's cells) must stop, not re-issue their tasks.
+TERMINATING = threading.Event()
+
+
 def _raise_terminated(_signum: int, _frame: object) -> None:
+    TERMINATING.set()
     raise Terminated()
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ars_dist.config import Config
+from ars_dist.pool import ray_session
 from ars_dist.protocol import ConfigHandle, Done
 
 log = logging.getLogger(__name__)
@@ -130,6 +131,8 @@ class _Dispatch:
         """Every worker is restarting: wait for one to answer, up to workers.task_timeout."""
         import ray
 
+        if ray_session.TERMINATING.is_set():
+            raise ray_session.Terminated()
         self.stalled_since = self.stalled_since or time.monotonic()
         if time.monotonic() - self.stalled_since > self.cfg.task_timeout:
             raise TaskFailed(f"no rollout worker came back within workers.task_timeout "
@@ -162,6 +165,8 @@ class _Dispatch:
             self.stats.node_ids.add(answer.node_id)
 
     def fail(self, slot: _Slot, entry: _InFlight, err: BaseException) -> None:
+        if ray_session.TERMINATING.is_set():  # the actor died of the same SIGTERM as the driver: stop here
+            raise ray_session.Terminated()
         with self.pool._lock:
             if entry.generation == slot.health.generation:  # one death fails all it ran: count it once
                 slot.health.generation += 1
