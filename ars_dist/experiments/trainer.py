@@ -255,9 +255,10 @@ def train(
         state = TrainState.initial(len(names), actions)
         run.save_policy(PolicySnapshot(state.theta, state.stats, 0, config, names))
         if config.eval.at_start:  # on the validation seeds like every evaluation; θ and the stats do not move
-            state = state.evaluated(_evaluate(pool, config, state, None))
+            found = _evaluate(pool, config, state, None)
+            state = state.evaluated(found)
             run.save_policy(PolicySnapshot(state.theta, state.stats, 0, config, names), best=True)
-            logger.info("iteration 0: validation return %.2f", state.best_eval["return"])
+            logger.info("iteration 0: validation return %.2f", found["return"])
     elif state.theta.shape != shape:
         raise checkpoints.CheckpointError(
             f"checkpoint θ has shape {state.theta.shape} but the env needs {shape} "
