@@ -222,6 +222,37 @@ def test_versus_table_names_the_training_seed_only_when_a_sweep_has_several(tmp_
     assert results_tables.render("versus", "doc.json", tmp_path).splitlines()[2].startswith("| weights 1/6 | ")
 
 
+def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path) -> None:
+    """The meter table (a sweep over mdp.meter_after_line with evaluate_in per window): per window, ARS over
+    the training seeds for each training, ARS − GLOSA, and past − line paired by training seed."""
+    from ars_dist.experiments.evaluation import summarise
+
+    def controllers(ars_energy: float, ars_delay: float) -> dict:
+        def run(energy: float, delay: float) -> dict:
+            episodes = [{"seed": 200000 + i, "energy_per_vehicle_wh": energy + i, "delay_per_vehicle_s": delay,
+                         "return": -6 * (energy + i) - delay, "ended_by": "crossed"} for i in range(3)]
+            return summarise(episodes) | {"episodes": episodes}
+        return {"ars": run(ars_energy, ars_delay), "glosa": run(50.0, 60.0), "idm": run(70.0, 58.0)}
+
+    cells = []
+    for m in (0.0, 100.0):
+        for seed in (0, 1):
+            # trained at the line: 40 Wh there, 60 Wh once 100 m past are metered; trained past: 55 Wh in both
+            line, past = ((40.0 + seed, 60.0 + seed) if m == 0 else (55.0 + seed, 55.0 + seed))
+            cells.append({"cell": f"m{m}s{seed}", "values": {"mdp.meter_after_line": m, "seed": seed},
+                          "seeds": [200000, 200001, 200002], "controllers": controllers(line, 70.0),
+                          "evaluated_in": {"line": {"controllers": controllers(line, 70.0)},
+                                           "past100": {"controllers": controllers(past, 70.0)}}})
+    (tmp_path / "results.json").write_text(json.dumps({"cells": cells}))
+    rows = results_tables.meter_table(tmp_path / "results.json").splitlines()
+    at_line = next(r for r in rows if r.startswith("| at the line (0 m) | the line (0 m)"))
+    # seeds' means 41 and 42 (episodes +0, +1, +2): 41.5 ± t(1) · 0.707 / √2; ARS − GLOSA +47 = −6 · (41.5 − 51) − (70 − 60)
+    assert "| 41.50 ± 6.35 | 70.00 ± 0.00 | -319.0 ± 38.1 | +47.0 ± 38.1 | ARS ahead |" in at_line
+    past_rows = [r for r in rows if r.startswith("| **100 m past the line** |")]
+    assert len(past_rows) == 1 and "| -5.00 ± 0.00 | +0.00 ± 0.00 | +30.0 ± 0.0 |" in past_rows[0]
+    assert "trained 100 m ahead" in past_rows[0]
+
+
 def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -> None:
     """Same config and seed → same θ: trained at 8dcbcfa (Table II) and at ab3b9c3 (Table III), the README says so."""
     for seed in (0, 1, 2):

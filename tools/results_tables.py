@@ -771,6 +771,69 @@ def contexts_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+WINDOW_LABELS = {"line": "at the line (0 m)", "past100": "100 m past the line"}
+
+
+def meter_table(path: Path) -> str:
+    """A sweep over mdp.meter_after_line × training seed whose every policy was also evaluated under each
+    window (evaluate_in): per window measured, the policies trained under each window (ARS over the training
+    seeds, ARS − GLOSA paired per training seed), then trained-past − trained-at-the-line paired by training
+    seed (the same seed's two policies on the same test seeds), with IDM and GLOSA under that window."""
+    cells = _load(path)["cells"]
+    trained = sorted({c["values"]["mdp.meter_after_line"] for c in cells})
+    labels = list(cells[0].get("evaluated_in", {})) if cells else []
+    lines = ["| energy and delay metered | ARS trained with | ARS energy/veh (Wh) | ARS delay/veh (s) | ARS return "
+             "| ARS − GLOSA return | verdict | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) | GLOSA return "
+             "| IDM energy/veh (Wh) | IDM delay/veh (s) | IDM return | cut (ARS) | training seeds |",
+             "|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---|"]
+    for label in labels:
+        measured = WINDOW_LABELS.get(label, label)
+        group = {m: [(c["values"]["seed"], c["evaluated_in"][label]["controllers"]) for c in cells
+                     if c["values"]["mdp.meter_after_line"] == m] for m in trained}
+        base = group[trained[0]][0][1]
+        for m in trained:
+            ctl = [res for _seed, res in group[m]]
+            diff = seed_stats.paired_over_seeds([{"controllers": res} for res in ctl], "ars", "glosa")
+            cut = sum(res["ars"].get("cut_episodes", 0) for res in ctl)
+            cells_out = [measured, f"{m:g} m past the line" if m else "the line (0 m)"]
+            cells_out += [_pm(_over_seeds(ctl, "ars", k), d) + (" †" if cut and i == 0 else "")
+                          for i, (k, d) in enumerate((("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2),
+                                                       ("return", 1)))]
+            cells_out.append(evaluation.signed(diff.get("ars_minus_glosa_return"),
+                                               diff.get("ars_minus_glosa_return_ci95"), 1))
+            cells_out.append(seed_stats.verdict(diff.get("ars_minus_glosa_return"),
+                                                diff.get("ars_minus_glosa_return_ci95"),
+                                                diff.get("ars_minus_glosa_seeds", 0), "ARS", "GLOSA"))
+            for controller in ("glosa", "idm"):
+                cells_out += [_pm(_stats(base[controller], k), d) for k, d in
+                              (("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2), ("return", 1))]
+            cells_out += [str(cut), str(len(ctl))]
+            lines.append("| " + " | ".join(cells_out) + " |")
+        if len(trained) == 2:
+            own = dict(group[trained[0]])
+            pairs = [{"controllers": {"past": res["ars"], "line": own[seed]["ars"]}}
+                     for seed, res in group[trained[1]] if seed in own]
+            diff = seed_stats.paired_over_seeds(pairs, "past", "line")
+            cells_out = [f"**{measured}**", f"**{trained[1]:g} m − 0 m, paired by training seed**"]
+            cells_out += [evaluation.signed(diff.get(f"past_minus_line_{k}"), diff.get(f"past_minus_line_{k}_ci95"), d)
+                          for k, d in (("energy_wh", 2), ("delay_s", 2), ("return", 1))] + ["–"]
+            cells_out.append(seed_stats.verdict(diff.get("past_minus_line_return"),
+                                                diff.get("past_minus_line_return_ci95"),
+                                                diff.get("past_minus_line_seeds", 0), f"trained {trained[1]:g} m",
+                                                "trained at the line"))
+            cells_out += ["–"] * 7 + [str(len(pairs))]
+            lines.append("| " + " | ".join(cells_out) + " |")
+    seeds = cells[0]["seeds"] if cells else []
+    lines += ["", f"Every policy on the same {len(seeds)} test seeds ({seeds[0]}–{seeds[-1]}) under each window. ARS: "
+              "mean ± 95 % CI over the training seeds (each the mean of its test episodes); ARS − GLOSA and the "
+              "bold rows: per training seed the mean paired difference over the test seeds, then mean ± 95 % t CI "
+              "over the training seeds (bold: the same training seed's two policies; the columns there are energy, "
+              "delay and return); verdict: who is ahead beyond that CI, else level; GLOSA, IDM: mean ± 95 % CI over "
+              "the test episodes; cut: test episodes that did not end with the platoon across († on the energy)."
+              if seeds else ""]
+    return "\n".join(lines)
+
+
 def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
     (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
@@ -872,7 +935,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
          "implementations": implementations_table, "peers": peers_table,
-         "signal_prediction": signal_prediction_table, "actuation": actuation_table}
+         "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
