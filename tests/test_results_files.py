@@ -246,7 +246,8 @@ def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path
     (tmp_path / "results.json").write_text(json.dumps({"cells": cells}))
     rows = results_tables.meter_table(tmp_path / "results.json").splitlines()
     at_line = next(r for r in rows if r.startswith("| at the line (0 m) | the line (0 m)"))
-    # seeds' means 41 and 42 (episodes +0, +1, +2): 41.5 ± t(1) · 0.707 / √2; ARS − GLOSA +47 = −6 · (41.5 − 51) − (70 − 60)
+    # seeds' means 41 and 42 (episodes +0, +1, +2): 41.5 ± t(1) · 0.707 / √2;
+    # ARS − GLOSA +47 = −6 · (41.5 − 51) − (70 − 60)
     assert "| 41.50 ± 6.35 | 70.00 ± 0.00 | -319.0 ± 38.1 | +47.0 ± 38.1 | ARS ahead |" in at_line
     past_rows = [r for r in rows if r.startswith("| **100 m past the line** |")]
     assert len(past_rows) == 1 and "| -5.00 ± 0.00 | +0.00 ± 0.00 | +30.0 ± 0.0 |" in past_rows[0]
