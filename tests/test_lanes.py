@@ -192,3 +192,41 @@ def test_the_platoon_enters_whole_at_a_real_cologne_junction(cologne1, tmp_path,
         assert broken == {}
     else:
         assert len(broken) >= 10, len(broken)
+
+
+def _replay_mismatches(env: PlatoonEnv, seeds: range) -> list[int]:
+    """Seeds whose second rollout (the pair's θ − νδ reuses the pre-load the first saved) sees other states
+    than the same rollout with its pre-load simulated: a random linear policy, so the states matter."""
+    import numpy as np
+
+    from ars_dist.algo.policy import LinearPolicy
+
+    dim = len(env.observation_names)
+    policy = LinearPolicy(np.random.default_rng(0).standard_normal(dim) * 0.01, np.zeros(dim), np.ones(dim))
+    bad = []
+    for seed in seeds:
+        env.share_preload = True
+        run_rollout(env, seed, policy)
+        reused = np.asarray(run_rollout(env, seed, policy).observations)
+        env.share_preload = False
+        simulated = np.asarray(run_rollout(env, seed, policy).observations)
+        if reused.shape != simulated.shape or not np.array_equal(reused, simulated):
+            bad.append(seed)
+    return bad
+
+
+@pytest.mark.slow
+def test_a_route_files_pre_load_is_simulated_so_a_pair_sees_the_same_traffic(tmp_path, monkeypatch) -> None:
+    """A state saved after the pre-load and loaded again loses route-file cars SUMO departs later (found on
+    RESCO's ingolstadt1: the ego's leader missing at decision 62 of a training pair's second rollout), so
+    with a user's route file every pre-load is simulated: the pair's two rollouts see the same traffic. With
+    the state reused anyway, the check finds seeds where they do not."""
+    from ars_workers.route.scenario import RouteFiles
+
+    env = _with_route_file(tmp_path)
+    try:
+        assert _replay_mismatches(env, FILE_SEEDS[:6]) == []
+        monkeypatch.setattr(RouteFiles, "replays_exactly", property(lambda self: True))
+        assert len(_replay_mismatches(env, FILE_SEEDS[:6])) >= 1
+    finally:
+        env.close()

@@ -90,6 +90,10 @@ class ScenarioFiles:
     def sumo_args(self) -> list[str]:
         return ["-n", str(self.net), "-r", str(self.routes), "-a", str(self.tls)]
 
+    @property
+    def replays_exactly(self) -> bool:
+        return True  # every car is added by the env (its routes file holds only types and routes)
+
 
 def approach_edge(arm: str) -> str:
     return f"{arm}2C"

@@ -33,6 +33,12 @@ class SumoFiles(Protocol):
 
     def sumo_args(self) -> list[str]: ...
 
+    @property
+    def replays_exactly(self) -> bool:
+        """Whether a saved pre-load state restores the episode exactly: not with a user's route files,
+        whose cars SUMO reads itself (after loadState a car the file departs later can be missing)."""
+        ...
+
 
 def _private_workdir() -> Path:
     """A scratch folder (saved pre-load states, SUMO's error log) for this simulation, under a shared parent
@@ -123,18 +129,20 @@ class Simulation:
                 add: Callable[[Any], None]) -> None:
         """Background traffic (`add` each arrival) for `seconds` (t_p) from the begin time. A later episode with
         the same pre-load `key` restores the state saved by the first instead of simulating it again:
-        bit-identical, because the state keeps 17 digits and it is loaded into a freshly loaded simulation."""
+        bit-identical, because the state keeps 17 digits and it is loaded into a freshly loaded simulation
+        (only where `files.replays_exactly`: with a route file's cars, every pre-load is simulated)."""
         sim = self.sim
         self.load(files, seed)
+        share = self.share_preload and files.replays_exactly
         saved = self._saved_states.get(key)
-        if self.share_preload and saved is not None:
+        if share and saved is not None:
             sim.simulation.loadState(str(saved))
             return
         for a in arrivals:
             add(a)
         if seconds > 0:  # simulationStep(0) would still make one step
             sim.simulationStep(self.begin + seconds)
-        if self.share_preload:
+        if share:
             keep = max(1, self.config.workers.prewarmed_states)
             if len(self._saved_states) >= keep:  # the oldest state file is reused
                 path = self._saved_states.pop(next(iter(self._saved_states)))

@@ -41,6 +41,13 @@ class RouteFiles:
         args = ["-n", str(self.net), "-r", ",".join(str(p) for p in (self.routes, *self.user_routes))]
         return args + (["-a", ",".join(str(p) for p in self.additional)] if self.additional else [])
 
+    @property
+    def replays_exactly(self) -> bool:
+        # SUMO reads a route file's cars itself; a state saved after the pre-load and loaded into a freshly
+        # loaded simulation lost a car the file departs later (RESCO's ingolstadt1: the ego's leader gone at
+        # decision 62 of a training rollout), so each pre-load with a route file is simulated
+        return not self.user_routes
+
 
 def _file_digest(path: str) -> str:
     try:
