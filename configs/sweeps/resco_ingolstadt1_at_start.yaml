@@ -1,6 +1,8 @@
 # Issue 34 item 5 on RESCO's ingolstadt1, the starting policy a candidate too: resco_ingolstadt1.yaml with eval.at_start,
 # so θ = 0 (GLOSA itself) is evaluated on the validation seeds before the first update and competes for the
-# best validated θ. Training is the same run bit for bit; only the choice of policy_best.npz can differ.
+# best validated θ. Run at 05c52af or later: a route file's pre-load is simulated for every rollout (before, a
+# pair's second rollout restored a state that had lost cars), so these cells also retrain resco_ingolstadt1.yaml's with
+# that fixed; the evaluation at the start moves neither θ nor the statistics.
 # Added after resco_ingolstadt1's ω 1/6 cells ended a little below GLOSA on the test seeds (each had
 # validated better than its later θ, none was compared with where it started).
 name: resco_ingolstadt1_at_start
