@@ -35,9 +35,11 @@ def file_digest(path: str) -> str | None:
         return None
 
 
-def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path: path) -> dict[str, Any]:
+def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path: path,
+               recorded: dict[str, str] | None = None) -> dict[str, Any]:
     """A copy of a config dict whose scenario file paths (and its network members') are their digests.
-    `locate` maps a stored path to where the file is now (a test reading results made in another clone)."""
+    `locate` maps a stored path to where the file is now, `recorded` gives the digest of one that is not
+    (a run's inputs.json): a test reading results made in another clone, with data not shipped here."""
     out = copy.deepcopy(data)
     scenario = out.get("scenario")
     if not isinstance(scenario, dict):
@@ -47,7 +49,7 @@ def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path:
         if isinstance(value, list):
             return [named(v) for v in value]
         if isinstance(value, str) and value:
-            digest = file_digest(locate(value))
+            digest = file_digest(locate(value)) or (recorded or {}).get(value)
             return f"sha256:{digest}" if digest else value
         return value
 

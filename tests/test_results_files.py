@@ -36,7 +36,8 @@ def _provenances(sweeps: bool = True) -> list[Path]:
 def _eval_docs() -> list[Path]:
     """Result documents that carry their own provenance block (eval --json, bench --json)."""
     return sorted(p for p in REPO.glob("results/**/*.json")
-                  if p.name not in ("provenance.json", "results.json", "result.json", "ppo_training.json"))
+                  if p.name not in ("provenance.json", "results.json", "result.json", "ppo_training.json",
+                                     "inputs.json"))  # a run's file digests, no provenance of its own
 
 
 def test_the_readme_and_the_docs_have_results_blocks() -> None:
@@ -59,7 +60,7 @@ def test_a_changed_number_fails_the_check(tmp_path: Path) -> None:
     assert results_tables.render(kind, "doc.json", tmp_path).strip() != text.strip()
 
 
-def _shas(config: dict) -> set[str]:
+def _shas(config: dict, inputs: Path | None = None) -> set[str]:
     """The hashes a run may have recorded, of the config as written (not re-resolved: a key added since,
     with its default, must not make an old result look like another config): its scenario files named by
     their content (since ars_dist.file_digests; the files found in this checkout under the same
@@ -67,8 +68,9 @@ def _shas(config: dict) -> set[str]:
     def here(path: str) -> str:
         return str(REPO / path[path.index("/configs/") + 1:]) if "/configs/" in path else path
 
+    recorded = json.loads(inputs.read_text()) if inputs is not None and inputs.exists() else None
     return {hashlib.sha256(canonical_json(form).encode()).hexdigest()
-            for form in (config, file_digests.by_content(config, locate=here))}
+            for form in (config, file_digests.by_content(config, locate=here, recorded=recorded))}
 
 
 def _commit_exists(commit: str) -> bool:
@@ -107,7 +109,8 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
     for cell in results["cells"]:
         config = yaml.safe_load((path.parent / "cells" / cell["cell"] / "config.yaml").read_text())
         resolved = from_dict(config)  # still a valid config for today's code
-        assert cell["config_sha256"] in _shas(config)
+        # files not shipped here (RESCO's, fetched) are named by the digests the run recorded (inputs.json)
+        assert cell["config_sha256"] in _shas(config, path.parent / "cells" / cell["cell"] / "inputs.json")
         # the sweep's own list: the config as stored, or as the code that resumed the sweep resolved it
         # (a cell finished before a config key was added keeps its file; the resumed sweep adds the default)
         assert prov["config_sha256"][cell["cell"]] in (cell["config_sha256"], resolved.sha256())

@@ -22,7 +22,7 @@ from pathlib import Path
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
 
-CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "result.json")
+CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "run/inputs.json", "result.json")
 
 
 def publish(sweep_dir: Path, dest: Path) -> None:
