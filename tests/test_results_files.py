@@ -257,6 +257,32 @@ def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path
     assert "trained 100 m ahead" in past_rows[0]
 
 
+def test_meter_quickstarts_0m_cells_retrain_seeds5_linears_theta() -> None:
+    """docs/mdp.md: the 0 m cells of results/meter_quickstart at seeds 3 and 4 (one worker) retrain
+    results/seeds5_linear's 6/1 θ (two workers) bit for bit; seeds 0–2 there predate 2213997 and differ."""
+    from ars_dist.store.run_files import load_policy, theta_sha256
+
+    def theta(folder: str, cell: str) -> str:
+        return theta_sha256(load_policy(REPO / "results" / folder / "cells" / cell / "policy.npz").theta)
+
+    for seed in (3, 4):
+        assert theta("meter_quickstart", f"meter_after_line=0.0__seed={seed}") == theta(
+            "seeds5_linear", f"weights=energy6.0-delay1.0__seed={seed}")
+    assert theta("meter_quickstart", "meter_after_line=0.0__seed=0") != theta(
+        "seeds5_linear", "weights=energy6.0-delay1.0__seed=0")
+
+
+def test_the_route_file_replay_fix_leaves_the_resco_baselines_episodes_as_published() -> None:
+    """docs/scenarios.md: the fix (every pre-load with a route file simulated) changed training, not
+    evaluation: the re-run's IDM and GLOSA test episodes equal the table trained before it, to the last digit."""
+    before = json.loads((REPO / "results/resco_ingolstadt1/results.json").read_text())["cells"][0]["controllers"]
+    after = json.loads((REPO / "results/resco_ingolstadt1_at_start/results.json").read_text())["cells"][0]
+    for controller in ("idm", "glosa"):
+        episodes = [[(e["seed"], e["return"]) for e in doc[controller]["episodes"]]
+                    for doc in (before, after["controllers"])]
+        assert len(episodes[0]) == 25 and episodes[0] == episodes[1]
+
+
 def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -> None:
     """Same config and seed → same θ: trained at 8dcbcfa (Table II) and at ab3b9c3 (Table III), the README says so."""
     for seed in (0, 1, 2):
