@@ -3,6 +3,9 @@
 # best validated θ. Run at 05c52af or later: a route file's pre-load is simulated for every rollout (before, a
 # pair's second rollout restored a state that had lost cars), so these cells also retrain resco_cologne1.yaml's with
 # that fixed; the evaluation at the start moves neither θ nor the statistics.
+# Every policy (and IDM, GLOSA) is also evaluated with energy and delay metered 100 m past the last stop line
+# (evaluate_in past100, mdp.meter_after_line), so the table shows whether its lead survives paying for the
+# re-acceleration after the line (issue 34 item 5: the real junction with and without meter_after_line).
 # Added after resco_ingolstadt1's ω 1/6 cells ended a little below GLOSA on the test seeds (each had
 # validated better than its later θ, none was compared with where it started).
 name: resco_cologne1_at_start
@@ -12,6 +15,8 @@ set: {mdp.base_controller: glosa, eval.at_start: true, eval.episodes: 25, eval.e
 grid:
   mdp.weights: [{energy: 1.0, delay: 1.0}, {energy: 1.0, delay: 6.0}]
   seed: [0, 1, 2]
+evaluate_in:
+  past100: {mdp.meter_after_line: 100.0}
 controllers: [ars, idm, glosa]
 policy: best
 parallel: 1
