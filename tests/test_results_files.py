@@ -257,6 +257,38 @@ def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path
     assert "trained 100 m ahead" in past_rows[0]
 
 
+def test_windows_table_shows_the_lead_at_the_line_and_past_it_over_training_seeds(tmp_path: Path) -> None:
+    """The windows table (policies trained at the line, evaluated again with evaluate_in past100): per grid
+    point a row per window, ARS over the training seeds and ARS − GLOSA paired per training seed; a cut
+    ARS episode is counted and marked †."""
+    from ars_dist.experiments.evaluation import summarise
+
+    def controllers(ars_energy: float, cut: bool = False) -> dict:
+        def run(energy: float, delay: float, ended: str = "crossed") -> dict:
+            episodes = [{"seed": 200000 + i, "energy_per_vehicle_wh": energy + i, "delay_per_vehicle_s": delay,
+                         "return": -(energy + i) - delay, "ended_by": ended if i == 0 else "crossed"}
+                        for i in range(3)]
+            return summarise(episodes) | {"episodes": episodes}
+        return {"ars": run(ars_energy, 20.0, "horizon" if cut else "crossed"), "glosa": run(50.0, 10.0),
+                "idm": run(70.0, 10.0)}
+
+    cells = [{"cell": f"s{seed}", "values": {"mdp.weights": {"energy": 1.0, "delay": 1.0}, "seed": seed},
+              "seeds": [200000, 200001, 200002], "controllers": controllers(30.0 + seed),
+              # past the line the crawl's re-acceleration is charged: 45 Wh more
+              "evaluated_in": {"past100": {"controllers": controllers(75.0 + seed, cut=seed == 1)}}}
+             for seed in (0, 1)]
+    (tmp_path / "results.json").write_text(json.dumps({"cells": cells}))
+    rows = results_tables.windows_table(tmp_path / "results.json").splitlines()
+    assert len(rows) == 2 + 2 + 2
+    line, past = rows[2], rows[3]
+    # seeds' means 31 and 32: 31.5 ± t(1) · 0.707 / √2 = ± 6.35; ARS − GLOSA = −(31.5 − 51) − (20 − 10) = +9.5
+    assert line.startswith("| weights 1/1 | as trained (the line, 0 m) | 31.50 ± 6.35 | 20.00 ± 0.00 |")
+    assert "| **+9.50 ± 6.35** |" in line and "| **ARS ahead** | 0/0 | 2 |" in line
+    # energy over the episodes that crossed: seed 1's cut first episode leaves 77 and 78 (mean 77.5), seed 0's 76
+    assert past.startswith("| weights 1/1 | 100 m past the line | 76.75 ± 9.53 † |")
+    assert "| **-35.50 ± 6.35** |" in past and "| **GLOSA ahead** | 1/0 | 2 |" in past
+
+
 def test_meter_quickstarts_0m_cells_retrain_seeds5_linears_theta() -> None:
     """docs/mdp.md: the 0 m cells of results/meter_quickstart at seeds 3 and 4 (one worker) retrain
     results/seeds5_linear's 6/1 θ (two workers) bit for bit; seeds 0–2 there predate 2213997 and differ."""

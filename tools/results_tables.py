@@ -834,6 +834,44 @@ def meter_table(path: Path) -> str:
     return "\n".join(lines)
 
 
+def windows_table(path: Path) -> str:
+    """Policies trained with one energy/delay window (the cell's own, mdp.meter_after_line) and also evaluated
+    under others (evaluate_in, e.g. past100): per grid point and window, ARS over the training seeds, GLOSA
+    and IDM, and ARS − GLOSA paired per training seed with P(ARS > GLOSA) and the verdict, so a lead won at
+    the line can be seen to survive (or not) the re-acceleration metered past it."""
+    doc = _load(path)
+    lines = ["| grid point | energy and delay metered | ARS energy/veh (Wh) | ARS delay/veh (s) | ARS return "
+             "| GLOSA energy/veh (Wh) | GLOSA delay/veh (s) | GLOSA return | IDM return | ARS − GLOSA return "
+             "| P(ARS > GLOSA) | verdict | cut (ARS/GLOSA) | training seeds |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|---|"]
+    for _values, members in sweep_tables.by_grid_point(doc["cells"]):
+        windows = [("as trained (the line, 0 m)", members)] + [
+            (WINDOW_LABELS.get(label, label),
+             [m | {"controllers": m["evaluated_in"][label]["controllers"]} for m in members])
+            for label in members[0].get("evaluated_in", {})]
+        for measured, group in windows:
+            ctl = [m["controllers"] for m in group]
+            paired = sweep_tables.versus_cells(sweep_tables.versus_over_seeds(group, "ars", "glosa"), "ars", "glosa")
+            cut_ars = sum(c["ars"].get("cut_episodes", 0) for c in ctl)
+            cut_glosa = ctl[0]["glosa"].get("cut_episodes", 0)
+            row = [_point(members[0]["values"]), measured,
+                   _pm(_over_seeds(ctl, "ars", "energy_per_vehicle_wh")) + (" †" if cut_ars else ""),
+                   _pm(_over_seeds(ctl, "ars", "delay_per_vehicle_s")), _pm(_over_seeds(ctl, "ars", "return"), 1),
+                   _pm(_stats(ctl[0]["glosa"], "energy_per_vehicle_wh")) + _cut_mark(ctl[0]["glosa"]),
+                   _pm(_stats(ctl[0]["glosa"], "delay_per_vehicle_s")), _pm(_stats(ctl[0]["glosa"], "return"), 1),
+                   _pm(_stats(ctl[0].get("idm"), "return"), 1), f"**{paired[0]}**", paired[3], f"**{paired[4]}**",
+                   f"{cut_ars}/{cut_glosa}", str(len(group))]
+            lines.append("| " + " | ".join(row) + " |")
+    seeds = doc["cells"][0]["seeds"] if doc["cells"] else []
+    lines += ["", f"Every policy on the same {len(seeds)} test seeds ({seeds[0]}–{seeds[-1]}) under each window. ARS: "
+              "mean ± 95 % CI over the training seeds (each the mean of its test episodes); ARS − GLOSA: per "
+              "training seed the mean paired difference over the test seeds, then mean ± 95 % t CI over the "
+              "training seeds, with P(ARS > GLOSA) (its 95 % interval) and the verdict: who is ahead beyond that "
+              "CI, else level; GLOSA, IDM: mean ± 95 % CI over the test episodes; cut: test episodes that did not "
+              "end with the platoon across († on the energy)." if seeds else "no cells"]
+    return "\n".join(lines)
+
+
 def _paper_row(point: dict[str, Any]) -> tuple[str, tuple[float, float] | None]:
     """The grid point's label and the paper's ARS (delay, energy) for it: ω1/ω2 (Table III) or the reward
     (Table II); a grid on any other axis has no paper row to stand beside (a ValueError)."""
@@ -935,7 +973,8 @@ KINDS: dict[str, Callable[..., str]] = {
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
          "implementations": implementations_table, "peers": peers_table,
-         "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table}
+         "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table,
+         "windows": windows_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
