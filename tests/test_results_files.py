@@ -6,6 +6,7 @@ from __future__ import annotations
 import hashlib
 import json
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -255,6 +256,37 @@ def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path
     past_rows = [r for r in rows if r.startswith("| **100 m past the line** |")]
     assert len(past_rows) == 1 and "| -5.00 ± 0.00 | +0.00 ± 0.00 | +30.0 ± 0.0 |" in past_rows[0]
     assert "trained 100 m ahead" in past_rows[0]
+
+
+def test_bank_keeps_an_unfinished_sweeps_finished_cells_and_prefill_puts_them_back(tmp_path: Path) -> None:
+    """A session's machine does not outlive it: `publish --bank` copies each finished cell (whole) of a sweep
+    still running, and the queue's `prefill` (cluster/background/queue_steps.sh) puts them back in a fresh
+    runs folder as finished, with their policies and inputs; an unfinished cell is neither banked nor put back."""
+
+    sweep = tmp_path / "runs" / "s"
+    for cell, finished in (("seed=0", True), ("seed=1", False)):
+        run = sweep / "cells" / cell / "run"
+        (run / "checkpoints").mkdir(parents=True)
+        for name in ("config.yaml", "policy.npz", "policy_best.npz", "inputs.json"):
+            (run / name).write_text(f"{cell} {name}")
+        if finished:
+            (sweep / "cells" / cell / "result.json").write_text(f'{{"cell": "{cell}"}}')
+    clone = tmp_path / "clone"
+    (clone / "cluster" / "background").mkdir(parents=True)
+    shutil.copy2(REPO / "cluster/background/queue_steps.sh", clone / "cluster/background/")
+    assert publish.main(["--bank", str(sweep), str(clone / "cluster/background/banked/s")]) == 0
+    banked = clone / "cluster/background/banked/s/cells"
+    assert sorted(str(p.relative_to(banked)) for p in banked.rglob("*")) == [
+        "seed=0", "seed=0/config.yaml", "seed=0/inputs.json", "seed=0/policy.npz", "seed=0/policy_best.npz",
+        "seed=0/result.json"]
+    assert publish.bank(sweep, clone / "cluster/background/banked/s") == []  # banked once
+    fresh = tmp_path / "fresh"
+    subprocess.run(["bash", "-c", f'runs={fresh} log={tmp_path}; . cluster/background/queue_steps.sh; prefill s'],
+                   cwd=clone, check=True)
+    assert sorted(str(p.relative_to(fresh)) for p in fresh.rglob("*") if p.is_file()) == [
+        "s/cells/seed=0/result.json", "s/cells/seed=0/run/config.yaml", "s/cells/seed=0/run/inputs.json",
+        "s/cells/seed=0/run/policy.npz", "s/cells/seed=0/run/policy_best.npz"]
+    assert (fresh / "s/cells/seed=0/run/policy.npz").read_text() == "seed=0 policy.npz"
 
 
 def test_windows_table_shows_the_lead_at_the_line_and_past_it_over_training_seeds(tmp_path: Path) -> None:

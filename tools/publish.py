@@ -3,6 +3,9 @@
 `python -m tools.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
 config, result (with its own provenance) and final policy (and best, where it has one), the report figures —
 no checkpoints, no MCAP.
+`python -m tools.publish --bank SWEEP_DIR cluster/background/banked/NAME`: the same files of each cell that
+has finished, for a sweep that has not: a machine that does not outlive its session keeps (commits) what its
+sweep finished, and the queue's `prefill` puts those cells back, so the next session runs only the rest.
 The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
 an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
 against it).
@@ -59,6 +62,33 @@ def _copy(sweep_dir: Path, out: Path) -> None:
         shutil.copy2(png, out / "report" / png.name)
 
 
+def bank(sweep_dir: Path, dest: Path) -> list[str]:
+    """Copy each finished cell of a (possibly unfinished) sweep to `dest/cells/ID`, each cell whole or not at
+    all (staged beside it, then renamed); cells already banked stay as they are. The names banked now."""
+    cells = sweep_dir / "cells"
+    if not cells.is_dir():
+        raise FileNotFoundError(f"{sweep_dir} is not a sweep folder: no cells/")
+    banked = []
+    finished = (c for c in cells.iterdir() if (c / "result.json").is_file() and (c / "run/policy.npz").is_file())
+    for cell in sorted(finished):
+        target = dest / "cells" / cell.name
+        if target.exists():
+            continue
+        target.parent.mkdir(parents=True, exist_ok=True)
+        staging = Path(tempfile.mkdtemp(prefix=f".{cell.name}.", dir=target.parent))
+        try:
+            for source in (cell / name for name in CELL_FILES):
+                if source.exists():
+                    shutil.copy2(source, staging / source.name)
+            staging.chmod(0o755)
+            staging.rename(target)
+        except BaseException:
+            shutil.rmtree(staging, ignore_errors=True)
+            raise
+        banked.append(cell.name)
+    return banked
+
+
 def _swap_in(staging: Path, dest: Path) -> None:
     """Put the finished copy in place of `dest`: one atomic exchange where the kernel offers it, so a
     crash leaves either the old or the new folder at `dest`, never neither."""
@@ -96,11 +126,16 @@ def exchange(a: Path, b: Path) -> bool:
 
 def main(argv: list[str] | None = None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
+    banking = args[:1] == ["--bank"]
+    args = args[1:] if banking else args
     if len(args) != 2:
-        print("usage: python -m tools.publish SWEEP_DIR results/NAME", file=sys.stderr)
+        print("usage: python -m tools.publish [--bank] SWEEP_DIR results/NAME", file=sys.stderr)
         return 2
     try:
-        publish(Path(args[0]), Path(args[1]))
+        if banking:
+            print(f"banked {', '.join(bank(Path(args[0]), Path(args[1]))) or 'no new cell'} in {args[1]}")
+        else:
+            publish(Path(args[0]), Path(args[1]))
     except (OSError, ValueError, KeyError) as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -2,17 +2,20 @@
 # with $runs and $log set (the queue script itself may run from a copy in the logs folder).
 #
 # step NAME CMD…   run CMD once (nice 5), its output in $log/NAME.log; $log/done.NAME marks it finished
-# prefill NAME [SWEEP]   the cells published in results/NAME (with their policy) count as finished in
-#                        $runs/SWEEP (default NAME), so a sweep resumed on a fresh machine skips them
+# prefill NAME [SWEEP]   the cells published in results/NAME, or banked from an unfinished run in
+#                        cluster/background/banked/SWEEP (python -m tools.publish --bank), with their policy,
+#                        count as finished in $runs/SWEEP (default NAME), so a sweep resumed on a fresh
+#                        machine skips them
 step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
   echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
   nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
   echo "$(date -u +%FT%TZ) end $name rc=$rc" >> "$log/queue.log"; [ "$rc" = 0 ] && touch "$log/done.$name"; }
 prefill() {
-  local name=$1 sweep=${2:-$1}; [ -d "results/$name/cells" ] || return 0
-  for cell in results/"$name"/cells/*/; do
+  local name=$1 sweep=${2:-$1}
+  for cell in results/"$name"/cells/*/ cluster/background/banked/"$sweep"/cells/*/; do
+    [ -d "$cell" ] || continue
     local dst="$runs/$sweep/cells/$(basename "$cell")"
     [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
     mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
-    [ -e "$cell/policy_best.npz" ] && cp -p "$cell/policy_best.npz" "$dst/run/"
-  done; }
+    for extra in policy_best.npz inputs.json; do [ -e "$cell/$extra" ] && cp -p "$cell/$extra" "$dst/run/"; done
+  done; return 0; }
