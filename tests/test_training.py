@@ -122,6 +122,12 @@ def test_eval_at_start_keeps_the_starting_policy_when_training_never_beats_it(ra
     assert -80 < runs[True].best_eval["return"] < -40 and max(returns) < runs[True].best_eval["return"]
     assert runs[False].best_eval["iteration"] >= 1 and load_policy(tmp_path / "False" / "policy_best.npz").theta.any()
     assert theta_sha256(runs[True].theta) == theta_sha256(runs[False].theta)
+    # the learning curve (result.json's) starts at iteration 0 with that evaluation; without at_start it does not
+    curve = RunDir(tmp_path / "True").learning_curve()
+    assert curve[0] == {"iteration": 0, "episodes": 0, "env_steps": 0, "elapsed_s": 0.0,
+                        "eval_return": runs[True].best_eval["return"]}
+    assert [p["iteration"] for p in curve[1:]] == [1, 2, 3]
+    assert RunDir(tmp_path / "False").learning_curve()[0]["iteration"] == 1
 
 
 def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) -> None:

@@ -258,6 +258,7 @@ def train(
             found = _evaluate(pool, config, state, None)
             state = state.evaluated(found)
             run.save_policy(PolicySnapshot(state.theta, state.stats, 0, config, names), best=True)
+            run.save_start_evaluation(found["return"])
             logger.info("iteration 0: validation return %.2f", found["return"])
     elif state.theta.shape != shape:
         raise checkpoints.CheckpointError(

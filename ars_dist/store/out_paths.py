@@ -7,7 +7,7 @@ import os
 from pathlib import Path
 
 from ars_dist.errors import BadInput
-from ars_dist.store.run_files import CONFIG_FILE, METRICS_FILE, POLICY_BEST_FILE, POLICY_FILE
+from ars_dist.store.run_files import CONFIG_FILE, METRICS_FILE, POLICY_BEST_FILE, POLICY_FILE, START_EVAL_FILE
 
 
 def writable_folder(folder: Path, what: str) -> None:
@@ -34,8 +34,8 @@ def not_a_file_read(out: Path, sources: list[Path]) -> None:
     out = out.resolve()
     for source in sources:
         source = source.resolve()
-        kept = ({source / n for n in (POLICY_FILE, POLICY_BEST_FILE, CONFIG_FILE, METRICS_FILE)} if source.is_dir()
-                else {source})
+        run_files = (POLICY_FILE, POLICY_BEST_FILE, CONFIG_FILE, METRICS_FILE, START_EVAL_FILE)
+        kept = {source / n for n in run_files} if source.is_dir() else {source}
         if out in kept or (source.is_dir() and (source / "checkpoints") in out.parents):
             what = f"{out.name} of the run {source}" if source.is_dir() else "the policy file"
             raise BadInput(f"--json {out} would overwrite {what} this command reads; write the evaluation elsewhere")

@@ -23,6 +23,7 @@ from ars_dist.store.run_lock import is_only_lock
 CONFIG_FILE = "config.yaml"
 METRICS_FILE = "metrics.jsonl"
 POLICY_FILE = "policy.npz"
+START_EVAL_FILE = "eval_start.json"  # eval.at_start: the starting θ's validation return (iteration 0)
 POLICY_BEST_FILE = "policy_best.npz"  # the θ with the best validation return so far (eval.every)
 INPUTS_FILE = "inputs.json"  # sha256 of every file the config names (network, additional, route files)
 
@@ -212,8 +213,10 @@ class RunDir:
     def learning_curve(self) -> list[dict[str, Any]]:
         """The evaluations during training: per evaluated iteration the training rollouts and decision
         steps so far, the wall-clock so far and the validation return (what Fig. 4/5 and Mania et al.'s
-        "episodes to reach a threshold" read)."""
-        curve, rollouts, steps = [], 0, 0
+        "episodes to reach a threshold" read); with eval.at_start, iteration 0's evaluation first."""
+        start = self.path / START_EVAL_FILE
+        curve: list[dict[str, Any]] = [json.loads(start.read_text())] if start.exists() else []
+        rollouts, steps = 0, 0
         path = self.path / METRICS_FILE
         for line in path.read_text(errors="replace").splitlines() if path.exists() else []:
             try:
@@ -228,6 +231,12 @@ class RunDir:
                 curve.append({"iteration": row["iteration"], "episodes": rollouts, "env_steps": steps,
                               "elapsed_s": row.get("elapsed_s"), "eval_return": row["eval_return"]})
         return curve
+
+    def save_start_evaluation(self, eval_return: float) -> None:
+        """eval.at_start's evaluation of the starting θ, before any rollout: the learning curve's first point
+        (a file of its own, not a metrics row: every row there is a training iteration)."""
+        point = {"iteration": 0, "episodes": 0, "env_steps": 0, "elapsed_s": 0.0, "eval_return": eval_return}
+        atomic_write_bytes(self.path / START_EVAL_FILE, json_text(point).encode())
 
     def append_metrics(self, row: dict[str, Any]) -> None:
         with open(self.path / METRICS_FILE, "a") as fh:
