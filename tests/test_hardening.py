@@ -180,6 +180,12 @@ def test_a_run_pins_its_network_files_contents_and_refuses_an_edited_one(tmp_pat
     assert proc.returncode == 0, proc.stderr
     pinned = json.loads((tmp_path / "run" / "inputs.json").read_text())
     assert list(pinned) == [str(tmp_path / "grid.net.xml")]
+    # the same bytes elsewhere (a published run whose config points into another checkout) are the same input
+    (tmp_path / "moved").mkdir()
+    shutil.copy(tmp_path / "grid.net.xml", tmp_path / "moved" / "grid.net.xml")
+    moved = _cli("eval", "run", "--dry-run", "--set", f"scenario.network={tmp_path / 'moved' / 'grid.net.xml'}",
+                 cwd=tmp_path, timeout=120)
+    assert moved.returncode == 0, moved.stderr
     net = (tmp_path / "grid.net.xml").read_text()
     (tmp_path / "grid.net.xml").write_text(net.replace('duration="42"', 'duration="41"', 1))  # one phase, 1 s
     for command in (["eval", "run", "--dry-run"], ["train", "--resume", "run", "--dry-run"]):

@@ -71,12 +71,12 @@ def _target(req: EvalRequest) -> tuple[config_mod.Config, run_files.PolicySnapsh
     if req.target.suffix in (".yaml", ".yml") and not req.target.is_dir():
         return config_mod.load(req.target, req.overrides), None
     snapshot = snapshots.load_snapshot(req.target)
-    config = snapshot.config
+    run_dir = next((p for p in (req.target, req.target.parent, req.target.parent.parent)
+                    if (p / run_files.INPUTS_FILE).is_file()), None)  # a run, its policy or a checkpoint
+    config = snapshot.config if run_dir is None else run_files.relocated(run_dir, snapshot.config)
     if req.overrides:
         config = config.replace(**config_mod.parse_overrides(req.overrides))
     check_trusted(config, req.target, req.overrides, req.trust)
-    run_dir = next((p for p in (req.target, req.target.parent, req.target.parent.parent)
-                    if (p / run_files.INPUTS_FILE).is_file()), None)  # a run, its policy or a checkpoint
     if run_dir is not None:
         check_inputs_unchanged(run_dir, config, req.force, "evaluate")
     return config, snapshot

@@ -16,6 +16,7 @@ import numpy as np
 from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
+from ars_dist.config import load as load_config
 from ars_dist.errors import BadInput
 from ars_dist.file_digests import file_digest
 from ars_dist.store.run_lock import is_only_lock
@@ -146,7 +147,9 @@ def input_digests(config: Config) -> dict[str, str | None]:
 
 
 def changed_inputs(run_dir: Path, config: Config) -> list[tuple[str, str | None, str | None]]:
-    """(file, sha256 recorded by the run, sha256 now) for each file the run pinned whose contents differ now."""
+    """(file, sha256 recorded by the run, sha256 now) for each file the run pinned whose contents the config no
+    longer names: a file found elsewhere with the same bytes (the run's folder published, its config pointing
+    into this checkout's configs/) is the same input; one at its old path with other bytes has changed."""
     path = run_dir / INPUTS_FILE
     if not path.is_file():
         return []
@@ -155,7 +158,25 @@ def changed_inputs(run_dir: Path, config: Config) -> list[tuple[str, str | None,
     except (OSError, ValueError):
         raise RunFileError(f"{path} is damaged (not JSON)") from None
     now = input_digests(config)
-    return [(name, old, now.get(name)) for name, old in pinned.items() if now.get(name) != old]
+    named_now = set(now.values())
+    return [(name, old, now.get(name)) for name, old in pinned.items()
+            if (old not in named_now if old is not None else now.get(name) is not None)]
+
+
+def relocated(run_dir: Path, config: Config) -> Config:
+    """The run's config.yaml instead of `config` (a policy's own) when it is the same config whose scenario
+    files sit elsewhere now: a published cell's config.yaml names this checkout's configs/ files
+    (tools.publish.repoint) where the policy still names the clone that trained it. The same config means the
+    same hash with each file named by content (a file gone by the digest the run pinned)."""
+    path, pinned_path = run_dir / CONFIG_FILE, run_dir / INPUTS_FILE
+    if not path.is_file() or not pinned_path.is_file():
+        return config
+    try:
+        here = load_config(path)
+        pinned = json.loads(pinned_path.read_text())
+    except (ConfigError, OSError, ValueError):  # not this function's to report: the policy's config stands
+        return config
+    return here if here.sha256() == config.sha256(recorded=pinned) else config
 
 
 class RunDir:
