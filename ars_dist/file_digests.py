@@ -35,6 +35,22 @@ def file_digest(path: str) -> str | None:
         return None
 
 
+def _holders(scenario: dict[str, Any]) -> list[dict[str, Any]]:
+    """The scenario and each member of its network set: the mappings whose PATH_KEYS name files."""
+    return [scenario, *(m for m in scenario.get("networks") or [] if isinstance(m, dict))]
+
+
+def stored_paths(data: dict[str, Any]) -> list[str]:
+    """Every scenario file path a config dict names (its members' too), in order, each once."""
+    scenario = data.get("scenario")
+    paths: list[str] = []
+    for holder in _holders(scenario) if isinstance(scenario, dict) else []:
+        for key in PATH_KEYS:
+            value = holder.get(key)
+            paths += [v for v in (value if isinstance(value, list) else [value]) if isinstance(v, str) and v]
+    return list(dict.fromkeys(paths))
+
+
 def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path: path,
                recorded: dict[str, str] | None = None) -> dict[str, Any]:
     """A copy of a config dict whose scenario file paths (and its network members') are their digests.
@@ -53,7 +69,7 @@ def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path:
             return f"sha256:{digest}" if digest else value
         return value
 
-    for holder in [scenario, *(m for m in scenario.get("networks") or [] if isinstance(m, dict))]:
+    for holder in _holders(scenario):
         for key in PATH_KEYS:
             if key in holder:
                 holder[key] = named(holder[key])

@@ -73,19 +73,9 @@ def _shas(config: dict, inputs: Path | None = None) -> set[str]:
 
     recorded = json.loads(inputs.read_text()) if inputs is not None and inputs.exists() else None
     if recorded:  # a published config re-pointed into configs/ (tools.publish.repoint) names the file differently
-        recorded |= {p: d for p in _scenario_paths(config) for k, d in recorded.items() if here(p) == here(k)}
+        recorded |= {p: d for p in file_digests.stored_paths(config) for k, d in recorded.items() if here(p) == here(k)}
     return {hashlib.sha256(canonical_json(form).encode()).hexdigest()
             for form in (config, file_digests.by_content(config, locate=here, recorded=recorded))}
-
-
-def _scenario_paths(config: dict) -> list[str]:
-    scenario = config.get("scenario") or {}
-    paths = []
-    for holder in [scenario, *(m for m in scenario.get("networks") or [] if isinstance(m, dict))]:
-        for key in file_digests.PATH_KEYS:
-            value = holder.get(key)
-            paths += [v for v in (value if isinstance(value, list) else [value]) if isinstance(v, str)]
-    return paths
 
 
 def _commit_exists(commit: str) -> bool:

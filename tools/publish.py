@@ -27,7 +27,7 @@ import yaml
 
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
-from ars_dist.file_digests import PATH_KEYS, file_digest
+from ars_dist.file_digests import file_digest, stored_paths
 
 REPO = Path(__file__).resolve().parents[1]
 CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "run/inputs.json", "result.json")
@@ -75,17 +75,11 @@ def repoint(config_yaml: Path, final_folder: Path) -> list[str]:
     named relative to the cell's published folder instead, so `ars-dist eval results/NAME/cells/ID` runs on
     a clean clone (the config's hash names files by content: unchanged). The paths rewritten."""
     text = config_yaml.read_text()
-    scenario = (yaml.safe_load(text) or {}).get("scenario") or {}
     recorded = {}
     if (config_yaml.parent / "inputs.json").exists():
         recorded = json.loads((config_yaml.parent / "inputs.json").read_text())
-    stored: list[str] = []
-    for holder in [scenario, *(m for m in scenario.get("networks") or [] if isinstance(m, dict))]:
-        for key in PATH_KEYS:
-            value = holder.get(key)
-            stored += [v for v in (value if isinstance(value, list) else [value]) if isinstance(v, str)]
     moved = []
-    for path in dict.fromkeys(stored):
+    for path in stored_paths(yaml.safe_load(text) or {}):
         if not os.path.isabs(path) or "/configs/" not in path:
             continue
         here = REPO / path[path.index("/configs/") + 1:]
