@@ -139,7 +139,7 @@ def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) 
     from ars_dist.experiments import evaluation
     from ars_dist.experiments.sweep_grid import Cell
     from ars_dist.experiments.sweep_run import run_cell
-    from ars_dist.store.run_files import load_policy
+    from ars_dist.store.run_files import RunFileError, load_policy
 
     config = Config().replace(**PEAKING)
     pool = WorkerPool(config, 2)
@@ -150,6 +150,20 @@ def test_a_sweep_with_policy_best_evaluates_the_peak(ray_local, tmp_path: Path) 
         best = load_policy(run / "policy_best.npz")
         mean, std = best.stats.mean_std()
         by_hand = evaluation.evaluate(pool, ["ars"], found["best"]["seeds"], (best.theta, mean, std))["ars"]
+        # an evaluate_in setting added after the cell finished: its policy evaluated there, nothing retrained
+        # (a setting the toy env ignores: the same returns as the cell's own evaluation of the peak)
+        rows = (run / "metrics.jsonl").read_text()
+        later = run_cell(pool, Cell("seed=0", {"seed": 0}, config), tmp_path / "best", {}, threading.Lock(), ["ars"],
+                         evaluate_in={"again": {"mdp.horizon": 30}}, policy="best")
+        again = later["evaluated_in"]["again"]
+        assert again["overrides"] == {"mdp.horizon": 30} and again["provenance"]["commit"]
+        assert again["controllers"]["ars"]["return"] == by_hand["return"]
+        assert (run / "metrics.jsonl").read_text() == rows
+        assert json.loads((run.parent / "result.json").read_text()) == json.loads(json.dumps(later))
+        (run / "policy_best.npz").write_bytes((run / "policy.npz").read_bytes())  # not the θ the result names
+        with pytest.raises(RunFileError, match="is iteration 12, but seed=0's result.json evaluated iteration"):
+            run_cell(pool, Cell("seed=0", {"seed": 0}, config), tmp_path / "best", {}, threading.Lock(), ["ars"],
+                     evaluate_in={"more": {"mdp.horizon": 40}}, policy="best")
     finally:
         pool.shutdown()
     returns = [json.loads(line)["eval_return"] for line in (run / "metrics.jsonl").open()]

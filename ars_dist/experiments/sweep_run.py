@@ -20,7 +20,15 @@ from ars_dist.experiments.sweep_tables import write_tables
 from ars_dist.experiments.trainer import train
 from ars_dist.pool.worker_pool import WorkerPool
 from ars_dist.store import provenance
-from ars_dist.store.run_files import RunDir, atomic_write_bytes, json_text
+from ars_dist.store.run_files import (
+    POLICY_BEST_FILE,
+    POLICY_FILE,
+    RunDir,
+    RunFileError,
+    atomic_write_bytes,
+    json_text,
+    load_policy,
+)
 
 
 def _baseline_key(config: Config) -> str:
@@ -59,8 +67,10 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
              evaluate_in: dict[str, dict[str, Any]] | None = None, policy: str = "final") -> dict[str, Any]:
     cell_dir = SweepDir(out).cell(cell.cell_id)
     result_path = cell_dir / "result.json"
-    if result_path.exists():
-        return json.loads(result_path.read_text())  # checked against the cell's config by finished_cells
+    if result_path.exists():  # checked against the cell's config by finished_cells
+        result = json.loads(result_path.read_text())
+        later = {label: o for label, o in (evaluate_in or {}).items() if label not in result.get("evaluated_in", {})}
+        return _evaluate_later(pool, cell, cell_dir, result, later, controllers, baselines, lock) if later else result
     run_path = cell_dir / "run"
     if run_path.exists():  # an interrupted cell: train it again from scratch (bit-identical anyway)
         import shutil
@@ -101,6 +111,30 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}
     atomic_write_bytes(result_path, json_text(result, indent=1).encode())
+    return result
+
+
+def _evaluate_later(pool: WorkerPool, cell: Cell, cell_dir: Path, result: dict[str, Any],
+                    settings: dict[str, dict[str, Any]], controllers: list[str], baselines: dict[str, Any],
+                    lock: threading.Lock) -> dict[str, Any]:
+    """An evaluate_in setting added to a sweep after a cell finished: the policy that cell evaluated (its
+    policy_best.npz or policy.npz, the iteration its result names), on its seeds, in each new setting, kept
+    in its result.json with a provenance of its own; nothing is retrained."""
+    started = time.perf_counter()
+    name = POLICY_BEST_FILE if result.get("policy") == "best" else POLICY_FILE
+    snap = load_policy(cell_dir / "run" / name)
+    if snap.iteration != result.get("policy_iteration", snap.iteration):
+        raise RunFileError(f"{cell_dir / 'run' / name} is iteration {snap.iteration}, but {cell.cell_id}'s "
+                           f"result.json evaluated iteration {result['policy_iteration']}")
+    added = {label: {"overrides": overrides,
+                     "controllers": _evaluate(pool, cell.config.replace(**overrides), controllers, result["seeds"],
+                                              snap.params(), baselines, lock)}
+             for label, overrides in settings.items()}
+    made = provenance.collect(provenance.command_line(), time.perf_counter() - started,
+                              {cell.cell_id: cell.config.sha256()})
+    result = result | {"evaluated_in": result.get("evaluated_in", {}) | {
+        label: entry | {"provenance": made} for label, entry in added.items()}}
+    atomic_write_bytes(cell_dir / "result.json", json_text(result, indent=1).encode())
     return result
 
 
