@@ -12,6 +12,10 @@ set: {mdp.base_controller: glosa, eval.at_start: true, eval.episodes: 25, eval.e
 grid:
   mdp.weights: [{energy: 1.0, delay: 1.0}, {energy: 1.0, delay: 6.0}]
   seed: [0, 1, 2]
+# Every policy (and IDM, GLOSA) also evaluated with energy and delay metered 100 m past the last stop line
+# (added after the cells finished: evaluated from their published policies, nothing retrained).
+evaluate_in:
+  past100: {mdp.meter_after_line: 100.0}
 controllers: [ars, idm, glosa]
 policy: best
 parallel: 1
