@@ -35,16 +35,18 @@ def file_digest(path: str) -> str | None:
         return None
 
 
-def _holders(scenario: dict[str, Any]) -> list[dict[str, Any]]:
-    """The scenario and each member of its network set: the mappings whose PATH_KEYS name files."""
+def file_holders(data: dict[str, Any]) -> list[dict[str, Any]]:
+    """A config dict's scenario and each member of its network set: the mappings whose PATH_KEYS name files."""
+    scenario = data.get("scenario")
+    if not isinstance(scenario, dict):
+        return []
     return [scenario, *(m for m in scenario.get("networks") or [] if isinstance(m, dict))]
 
 
 def stored_paths(data: dict[str, Any]) -> list[str]:
     """Every scenario file path a config dict names (its members' too), in order, each once."""
-    scenario = data.get("scenario")
     paths: list[str] = []
-    for holder in _holders(scenario) if isinstance(scenario, dict) else []:
+    for holder in file_holders(data):
         for key in PATH_KEYS:
             value = holder.get(key)
             paths += [v for v in (value if isinstance(value, list) else [value]) if isinstance(v, str) and v]
@@ -57,9 +59,6 @@ def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path:
     `locate` maps a stored path to where the file is now, `recorded` gives the digest of one that is not
     (a run's inputs.json): a test reading results made in another clone, with data not shipped here."""
     out = copy.deepcopy(data)
-    scenario = out.get("scenario")
-    if not isinstance(scenario, dict):
-        return out
 
     def named(value: Any) -> Any:
         if isinstance(value, list):
@@ -69,7 +68,7 @@ def by_content(data: dict[str, Any], locate: Callable[[str], str] = lambda path:
             return f"sha256:{digest}" if digest else value
         return value
 
-    for holder in _holders(scenario):
+    for holder in file_holders(out):
         for key in PATH_KEYS:
             if key in holder:
                 holder[key] = named(holder[key])

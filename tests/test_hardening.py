@@ -194,6 +194,33 @@ def test_a_run_pins_its_network_files_contents_and_refuses_an_edited_one(tmp_pat
         assert _cli(*command, "--force", cwd=tmp_path, timeout=120).returncode == 0
 
 
+def test_a_published_run_finds_its_network_in_the_repository_above_it_once_its_clone_is_gone(tmp_path: Path) -> None:
+    """A sweep cell published in a repository's results/ names the clone that trained it. With that clone
+    gone, `eval` finds each pinned file under the same configs/… path in a folder above the run, if its bytes
+    are the ones pinned (inputs.json): the same config (hash) evaluates; other bytes there are refused."""
+    from ars_dist.algo.running_stats import RunningStats
+    from ars_dist.config import load
+    from ars_dist.store.run_files import PolicySnapshot, RunDir
+
+    for root in ("clone", "repo"):
+        (tmp_path / root / "configs" / "network_example").mkdir(parents=True)
+        shutil.copy(CONFIGS / "network_example" / "grid.net.xml", tmp_path / root / "configs" / "network_example")
+    config = load(CONFIGS / "network_example" / "grid.yaml",
+                  [f"scenario.network={tmp_path / 'clone/configs/network_example/grid.net.xml'}"])
+    cell = tmp_path / "repo" / "results" / "s" / "cells" / "seed=0"
+    cell.mkdir(parents=True)
+    RunDir.create(cell, config).save_policy(PolicySnapshot(np.zeros(3), RunningStats.empty(3), 5, config, list("abc")))
+    trained = config.sha256()  # by content, while the clone is there
+    shutil.rmtree(tmp_path / "clone")
+    proc = _cli("eval", str(cell), "--dry-run", cwd=tmp_path, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["config_sha256"] == trained
+    net = tmp_path / "repo" / "configs" / "network_example" / "grid.net.xml"
+    net.write_text(net.read_text().replace('duration="42"', 'duration="41"', 1))
+    line = _one_error_line(_cli("eval", str(cell), "--dry-run", cwd=tmp_path, timeout=120))
+    assert "clone/configs/network_example/grid.net.xml is gone since" in line, line
+
+
 def test_an_unwritable_out_is_refused_before_ray_starts(tmp_path: Path) -> None:
     proc = _cli("train", QUICKSTART, "--out", "/proc/ars-dist-test/run", cwd=tmp_path, timeout=60)
     assert "--out /proc/ars-dist-test/run" in _one_error_line(proc) and "Started a local Ray" not in proc.stderr

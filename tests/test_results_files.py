@@ -16,10 +16,8 @@ import pytest
 import yaml
 
 from ars_dist import file_digests
-from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import canonical_json, from_dict
 from ars_dist.store import provenance
-from ars_dist.store.run_files import PolicySnapshot, RunDir
 from tools import publish, results_tables
 
 REPO = Path(__file__).resolve().parents[1]
@@ -72,8 +70,6 @@ def _shas(config: dict, inputs: Path | None = None) -> set[str]:
         return str(REPO / path[path.index("/configs/") + 1:]) if "/configs/" in path else path
 
     recorded = json.loads(inputs.read_text()) if inputs is not None and inputs.exists() else None
-    if recorded:  # a published config re-pointed into configs/ (tools.publish.repoint) names the file differently
-        recorded |= {p: d for p in file_digests.stored_paths(config) for k, d in recorded.items() if here(p) == here(k)}
     return {hashlib.sha256(canonical_json(form).encode()).hexdigest()
             for form in (config, file_digests.by_content(config, locate=here, recorded=recorded))}
 
@@ -291,45 +287,6 @@ def test_bank_keeps_an_unfinished_sweeps_finished_cells_and_prefill_puts_them_ba
         "s/cells/seed=0/result.json", "s/cells/seed=0/run/config.yaml", "s/cells/seed=0/run/inputs.json",
         "s/cells/seed=0/run/policy.npz", "s/cells/seed=0/run/policy_best.npz"]
     assert (fresh / "s/cells/seed=0/run/policy.npz").read_text() == "seed=0 policy.npz"
-
-
-def test_publish_repoints_a_cells_scenario_files_into_this_repository(tmp_path: Path) -> None:
-    """A network cell's config names its files in the clone that trained it: published, it names this
-    repository's configs/ file with the same bytes, relative to the cell's folder, so it loads (and `eval`
-    re-runs it) on any checkout; its hash is unchanged; a file whose bytes differ here keeps its path."""
-    from ars_dist.config import load
-
-    clone_net = tmp_path / "clone" / "configs" / "network_example" / "grid.net.xml"
-    clone_net.parent.mkdir(parents=True)
-    shutil.copy2(REPO / "configs/network_example/grid.net.xml", clone_net)
-    config = load(REPO / "configs/network_example/grid.yaml", [f"scenario.network={clone_net}"])
-    trained_sha = config.sha256()
-    sweep = tmp_path / "runs" / "s"
-    run = sweep / "cells" / "seed=0" / "run"
-    run.mkdir(parents=True)
-    RunDir.create(run, config).save_policy(PolicySnapshot(np.zeros(3), RunningStats.empty(3), 5, config,
-                                                          ["a", "b", "c"]))
-    (sweep / "cells" / "seed=0" / "result.json").write_text("{}")
-    for name in ("results.csv", "results.md", "provenance.json"):
-        (sweep / name).write_text("{}")
-    (sweep / "results.json").write_text(json.dumps({"cells": []}))
-    publish.publish(sweep, tmp_path / "results" / "s")
-    published = tmp_path / "results" / "s" / "cells" / "seed=0" / "config.yaml"
-    text = published.read_text()
-    assert str(clone_net) not in text and "configs/network_example/grid.net.xml" in text
-    again = load(published)
-    assert again.scenario.network == str(REPO / "configs/network_example/grid.net.xml")
-    assert again.sha256() == trained_sha
-    # a file that differs from this repository's keeps the path it ran with
-    clone_net.write_text(clone_net.read_text().replace('duration="42"', 'duration="41"', 1))
-    assert publish.repoint(run / "config.yaml", tmp_path / "elsewhere") == []
-    # the clone gone, `eval` of the published cell takes its config.yaml (the same config by content; the
-    # policy's own names the gone clone) and neither refuses nor needs --force
-    shutil.rmtree(tmp_path / "clone")
-    proc = subprocess.run([sys.executable, "-m", "ars_dist.cli", "eval", str(published.parent), "--dry-run"],
-                          capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 0, proc.stderr
-    assert json.loads(proc.stdout)["config_sha256"] == trained_sha
 
 
 def test_windows_table_shows_the_lead_at_the_line_and_past_it_over_training_seeds(tmp_path: Path) -> None:

@@ -1,9 +1,8 @@
 """Copy a finished sweep's small files into `results/NAME`, all or nothing.
 
 `python -m tools.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
-config (its scenario files re-pointed into this repository's configs/ where they are the same bytes: see
-`repoint`), result (with its own provenance) and final policy (and best, where it has one), the report
-figures — no checkpoints, no MCAP.
+config, result (with its own provenance), file digests (inputs.json) and final policy (and best, where it
+has one), the report figures — no checkpoints, no MCAP.
 `python -m tools.publish --bank SWEEP_DIR cluster/background/banked/NAME`: the same files of each cell that
 has finished, for a sweep that has not: a machine that does not outlive its session keeps (commits) what its
 sweep finished, and the queue's `prefill` puts those cells back, so the next session runs only the rest.
@@ -23,13 +22,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-import yaml
-
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
-from ars_dist.file_digests import file_digest, stored_paths
 
-REPO = Path(__file__).resolve().parents[1]
 CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "run/inputs.json", "result.json")
 
 
@@ -42,14 +37,14 @@ def publish(sweep_dir: Path, dest: Path) -> None:
     try:
         if dest.is_dir():  # a republish adds and replaces files; what only the earlier one had stays
             shutil.copytree(dest, staging, dirs_exist_ok=True)
-        _copy(sweep_dir, staging, dest)
+        _copy(sweep_dir, staging)
         _swap_in(staging, dest)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
         raise
 
 
-def _copy(sweep_dir: Path, out: Path, dest: Path) -> None:
+def _copy(sweep_dir: Path, out: Path) -> None:
     for name in SweepDir.TABLES:
         shutil.copy2(sweep_dir / name, out / name)
     prov = json.loads((out / "provenance.json").read_text())
@@ -61,36 +56,10 @@ def _copy(sweep_dir: Path, out: Path, dest: Path) -> None:
         for source in (cell / name for name in CELL_FILES):
             if source.exists():
                 shutil.copy2(source, out / "cells" / cell.name / source.name)
-        if (out / "cells" / cell.name / "config.yaml").exists():
-            repoint(out / "cells" / cell.name / "config.yaml", dest / "cells" / cell.name)
     pngs = sorted((sweep_dir / "report").glob("*.png")) if (sweep_dir / "report").is_dir() else []
     for png in pngs:
         (out / "report").mkdir(exist_ok=True)
         shutil.copy2(png, out / "report" / png.name)
-
-
-def repoint(config_yaml: Path, final_folder: Path) -> list[str]:
-    """A run's config names its scenario files by absolute path in the clone that trained it, gone on any
-    other machine: each one that this repository holds with the same bytes under the same configs/… path is
-    named relative to the cell's published folder instead, so `ars-dist eval results/NAME/cells/ID` runs on
-    a clean clone (the config's hash names files by content: unchanged). The paths rewritten."""
-    text = config_yaml.read_text()
-    recorded = {}
-    if (config_yaml.parent / "inputs.json").exists():
-        recorded = json.loads((config_yaml.parent / "inputs.json").read_text())
-    moved = []
-    for path in stored_paths(yaml.safe_load(text) or {}):
-        if not os.path.isabs(path) or "/configs/" not in path:
-            continue
-        here = REPO / path[path.index("/configs/") + 1:]
-        digest = file_digest(path) or recorded.get(path)
-        if digest is None or file_digest(str(here)) != digest:
-            continue
-        text = text.replace(path, os.path.relpath(here, final_folder.resolve()))
-        moved.append(path)
-    if moved:
-        config_yaml.write_text(text)
-    return moved
 
 
 def bank(sweep_dir: Path, dest: Path) -> list[str]:

@@ -16,9 +16,8 @@ import numpy as np
 from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, dump_yaml, from_dict
-from ars_dist.config import load as load_config
 from ars_dist.errors import BadInput
-from ars_dist.file_digests import file_digest
+from ars_dist.file_digests import PATH_KEYS, file_digest, file_holders, stored_paths
 from ars_dist.store.run_lock import is_only_lock
 
 CONFIG_FILE = "config.yaml"
@@ -164,19 +163,34 @@ def changed_inputs(run_dir: Path, config: Config) -> list[tuple[str, str | None,
 
 
 def relocated(run_dir: Path, config: Config) -> Config:
-    """The run's config.yaml instead of `config` (a policy's own) when it is the same config whose scenario
-    files sit elsewhere now: a published cell's config.yaml names this checkout's configs/ files
-    (tools.publish.repoint) where the policy still names the clone that trained it. The same config means the
-    same hash with each file named by content (a file gone by the digest the run pinned)."""
-    path, pinned_path = run_dir / CONFIG_FILE, run_dir / INPUTS_FILE
-    if not path.is_file() or not pinned_path.is_file():
-        return config
+    """`config` (a run's) with each scenario file gone from where the run read it found again: under the same
+    `configs/…` path in a folder above the run, with the bytes the run pinned (inputs.json). A cell published
+    in a repository's `results/` names the clone that trained it; this finds the repository's own copy."""
+    pinned_path = run_dir / INPUTS_FILE
     try:
-        here = load_config(path)
-        pinned = json.loads(pinned_path.read_text())
-    except (ConfigError, OSError, ValueError):  # not this function's to report: the policy's config stands
+        pinned = json.loads(pinned_path.read_text()) if pinned_path.is_file() else {}
+    except (OSError, ValueError):  # not this function's to report: check_inputs_unchanged names it
         return config
-    return here if here.sha256() == config.sha256(recorded=pinned) else config
+    found = {}
+    for path in stored_paths(config.to_dict()):
+        if os.path.exists(path) or "/configs/" not in path or not pinned.get(path):
+            continue
+        tail = path[path.index("/configs/") + 1:]
+        above = (str(folder / tail) for folder in run_dir.resolve().parents)
+        here = next((candidate for candidate in above if file_digest(candidate) == pinned[path]), None)
+        if here is not None:
+            found[path] = here
+    if not found:
+        return config
+    data = config.to_dict()
+    for holder in file_holders(data):
+        for key in PATH_KEYS:
+            value = holder.get(key)
+            if isinstance(value, list):
+                holder[key] = [found.get(v, v) for v in value]
+            elif isinstance(value, str):
+                holder[key] = found.get(value, value)
+    return from_dict(data)
 
 
 class RunDir:

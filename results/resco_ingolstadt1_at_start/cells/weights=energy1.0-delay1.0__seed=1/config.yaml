@@ -39,13 +39,13 @@ scenario:
     fuel_heating_value_mj_per_kg: null
     grid_co2_g_per_kwh: 0.0
   corridor: null
-  network: ../../../../configs/resco/ingolstadt1/ingolstadt1.net.xml
+  network: /work/exp19/configs/resco/ingolstadt1/ingolstadt1.net.xml
   route: null
   origin: 201963537#1
   destination: '104012170'
   additional_files: []
   route_files:
-  - ../../../../configs/resco/ingolstadt1/ingolstadt1.rou.xml
+  - /work/exp19/configs/resco/ingolstadt1/ingolstadt1.rou.xml
   background: []
   contexts: null
 mdp:
