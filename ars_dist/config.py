@@ -775,10 +775,11 @@ class Config(_Section):
                 del parent[key]
         return data
 
-    def sha256(self) -> str:
+    def sha256(self, recorded: dict[str, str] | None = None) -> str:
         """Hash of the canonical JSON of the resolved config (to_dict), its scenario files named by their
-        content, not their path (file_digests): the same run in another checkout has the same hash."""
-        return hashlib.sha256(canonical_json(by_content(self.to_dict())).encode()).hexdigest()
+        content, not their path (file_digests): the same run in another checkout has the same hash.
+        `recorded` names a file that is gone by the digest a run pinned (its inputs.json)."""
+        return hashlib.sha256(canonical_json(by_content(self.to_dict(), recorded=recorded)).encode()).hexdigest()
 
     def replace(self, **dotted: Any) -> Config:
         """A copy with dotted keys overridden, validated like a loaded file."""

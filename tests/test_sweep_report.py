@@ -192,6 +192,31 @@ def test_grid_override_and_a_result_of_another_config(tmp_path: Path) -> None:
         SweepDir(out).finished_cells(sw)
 
 
+def test_a_cell_prefilled_from_a_gone_clone_counts_as_finished_by_its_pinned_digests(tmp_path: Path) -> None:
+    """A cell published from a clone since deleted (its config.yaml names files there) and prefilled into a
+    sweep run from another checkout is finished: the files it pinned (inputs.json) are the same bytes as this
+    checkout's. Without its inputs.json the gone paths cannot be named by content, and it is refused."""
+    import shutil
+
+    for root in ("clone", "repo"):
+        shutil.copytree(Path(__file__).resolve().parents[1] / "configs" / "network_example",
+                        tmp_path / root / "configs" / "network_example")
+        base = tmp_path / root / "configs" / "network_example" / "grid.yaml"
+        (tmp_path / root / "tiny.yaml").write_text(SWEEP.format(base=base))
+    trained = sweep_grid.load_sweep(tmp_path / "clone" / "tiny.yaml").cells[0]
+    out = tmp_path / "out"
+    RunDir.create(out / "cells" / trained.cell_id / "run", trained.config)
+    (out / "cells" / trained.cell_id / "result.json").write_text(json.dumps({"config_sha256": trained.config.sha256()}))
+    shutil.rmtree(tmp_path / "clone")
+    here = sweep_grid.load_sweep(tmp_path / "repo" / "tiny.yaml")
+    assert here.cells[0].config.sha256() == json.loads((out / "cells" / trained.cell_id / "result.json").read_text())[
+        "config_sha256"]
+    assert SweepDir(out).finished_cells(here) == 1
+    (out / "cells" / trained.cell_id / "run" / "inputs.json").unlink()
+    with pytest.raises(ConfigError, match=r"made with another config"):
+        SweepDir(out).finished_cells(here)
+
+
 def test_table_rows_group_mapping_valued_grid_points(tmp_path: Path) -> None:
     """mdp.weights is a mapping: cells of one weight setting average into one row (table3)."""
     spec = tmp_path / "tiny.yaml"

@@ -13,7 +13,7 @@ from ars_dist.config import ConfigError, load
 from ars_dist.errors import BadInput
 from ars_dist.experiments.sweep_grid import Sweep
 from ars_dist.store.out_paths import writable_folder
-from ars_dist.store.run_files import CONFIG_FILE, POLICY_FILE, RunFileError
+from ars_dist.store.run_files import CONFIG_FILE, INPUTS_FILE, POLICY_FILE, RunFileError
 
 
 @dataclass(frozen=True)
@@ -74,9 +74,12 @@ class SweepDir:
                 try:
                     sha = json.loads(path.read_text()).get("config_sha256")
                     # The run's config.yaml read by this version: a field added since (with its default)
-                    # does not make an old cell look different.
+                    # does not make an old cell look different; a scenario file gone with the clone that
+                    # trained it (a cell prefilled from results/) is named by the digest the run pinned.
                     saved = path.parent / "run" / CONFIG_FILE
-                    sha = load(saved).sha256() if saved.exists() else sha
+                    pinned = path.parent / "run" / INPUTS_FILE
+                    recorded = json.loads(pinned.read_text()) if pinned.exists() else None
+                    sha = load(saved).sha256(recorded) if saved.exists() else sha
                 except ConfigError as err:  # its config.yaml no longer loads: say why, not just "unreadable"
                     raise ConfigError(f"finished cell {cell.cell_id}: {err}; remove the cell to train it again"
                                       ) from None
