@@ -507,6 +507,27 @@ def test_every_results_folder_holds_the_policies_it_evaluated() -> None:
     assert not landed, f"{sorted(landed)} now hold their policies: take them off POLICIES_AWAITING_RETRAINING"
 
 
+def _network_cells() -> list[Path]:
+    return sorted(c.parent for c in REPO.glob("results/**/cells/*/config.yaml")
+                  if (yaml.safe_load(c.read_text()).get("scenario") or {}).get("network"))
+
+
+@pytest.mark.parametrize("cell", _network_cells(), ids=lambda p: str(p.relative_to(REPO)))
+def test_a_published_network_cell_evaluates_from_its_folder(cell: Path) -> None:
+    """`ars-dist eval results/NAME/cells/ID` on a clean clone: the files the cell's policy names are in the
+    clone that trained it; inputs.json pins their bytes and eval finds them in this repository's configs/
+    (run_files.relocated). RESCO's networks are fetched, not shipped (python -m tools.fetch_resco)."""
+    from ars_dist.store.run_files import load_policy, relocated
+
+    pinned = json.loads((cell / "inputs.json").read_text())
+    config = relocated(cell, load_policy(cell / "policy.npz").config)
+    paths = file_digests.stored_paths(config.to_dict())
+    assert sorted(p[p.index("/configs/"):] for p in pinned) == sorted(p[p.index("/configs/"):] for p in paths)
+    if any("/configs/resco/" in p for p in paths) and not (REPO / "configs/resco/cologne1").is_dir():
+        pytest.skip("RESCO's networks are not fetched here (python -m tools.fetch_resco)")
+    assert all(p.startswith(str(REPO / "configs")) and Path(p).is_file() for p in paths), paths
+
+
 def test_a_results_folder_without_its_policy_fails_the_check(tmp_path: Path) -> None:
     cell = tmp_path / "results/s/cells/seed=0"
     cell.mkdir(parents=True)
