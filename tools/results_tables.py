@@ -707,6 +707,22 @@ def _stats(res: dict[str, Any] | None, key: str) -> dict[str, Any] | None:
     return None if res is None else res.get("stats", {}).get(key)
 
 
+def _against_glosa(mine: list[tuple[int, dict[str, Any]]]) -> list[str]:
+    """GLOSA's return and the one policy − GLOSA on the return, paired per training seed over the test
+    seeds, with the verdict (columns of the contexts table)."""
+    pairs = [{"controllers": {"one": c["ars"], "glosa": c["glosa"]}} for _seed, c in mine if "glosa" in c]
+    if not pairs:
+        return ["–", "–", "–"]
+    diff = seed_stats.paired_over_seeds(pairs, "one", "glosa")
+    one = diff.get("one_minus_glosa_seeds") == 1
+    return [_pm(_stats(mine[0][1]["glosa"], "return"), 1),
+            evaluation.signed(diff.get("one_minus_glosa_return"),
+                              diff.get("one_minus_glosa_return_ci95" + ("_one_policy" if one else "")), 1)
+            + (" ¹" if one else ""),
+            seed_stats.verdict(diff.get("one_minus_glosa_return"), diff.get("one_minus_glosa_return_ci95"),
+                               diff.get("one_minus_glosa_seeds", 0), "one policy", "GLOSA")]
+
+
 def contexts_table(folder: Path) -> str:
     """One policy trained over drawn contexts (`generalist/`, a sweep with evaluate_in) against a policy
     trained in each context alone (`specialists/`, a sweep over the same fixed values), IDM and GLOSA:
@@ -718,8 +734,9 @@ def contexts_table(folder: Path) -> str:
     lines = ["| context | one policy: energy/veh (Wh) | delay/veh (s) | return | per-context policy: energy/veh (Wh) "
              "| delay/veh (s) | return | one − per-context: return | energy (Wh) | delay (s) | verdict "
              "| IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) "
-             "| cut (one / per-context) | training seeds |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---|"]
+             "| GLOSA return | one − GLOSA: return | verdict against GLOSA | cut (one / per-context) "
+             "| training seeds |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---|---|"]
 
     def row(label: str, mine: list[tuple[int, dict[str, Any]]], theirs: list[tuple[int, dict[str, Any]]]) -> str:
         base = mine[0][1] if mine else {}
@@ -739,6 +756,7 @@ def contexts_table(folder: Path) -> str:
                      if pairs else "–")
         for controller in ("idm", "glosa"):
             cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
+        cells += _against_glosa(mine)
         cuts = [sum(c["ars"].get("cut_episodes", 0) for _seed, c in group) for group in (mine, theirs)]
         cells.append(f"{cuts[0]} / {cuts[1] if theirs else '–'}")
         cells.append(f"{len(mine)} / {len(theirs) if theirs else '–'}")
