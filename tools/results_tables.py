@@ -782,7 +782,8 @@ def contexts_table(folder: Path) -> str:
               "fixed pair of policies); verdict: who is ahead beyond that CI, else level; IDM, "
               "GLOSA: mean ± 95 % CI over the test episodes; cut: test episodes (summed over the training seeds) "
               "that did not end with the platoon across, marked † on the energy, which is over the others only.",
-              f"Wall time per cell (its training and all its evaluations, two cells at a time on the pool): the "
+              f"Wall time per cell (its training and all its evaluations; the sweep file's `parallel` cells at a "
+              f"time on the pool): the "
               f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
               f"(its evaluations in every context included); the per-context policies {sum(special_walls):.0f} s "
               f"for all {len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
