@@ -525,7 +525,8 @@ def test_a_published_network_cell_evaluates_from_its_folder(cell: Path) -> None:
     assert sorted(p[p.index("/configs/"):] for p in pinned) == sorted(p[p.index("/configs/"):] for p in paths)
     if any("/configs/resco/" in p for p in paths) and not (REPO / "configs/resco/cologne1").is_dir():
         pytest.skip("RESCO's networks are not fetched here (python -m tools.fetch_resco)")
-    assert all(p.startswith(str(REPO / "configs")) and Path(p).is_file() for p in paths), paths
+    # each file found (in this repository's configs/, or still in its clone) with the bytes the run pinned
+    assert sorted(file_digests.file_digest(p) or "" for p in paths) == sorted(pinned.values()), paths
 
 
 def test_a_results_folder_without_its_policy_fails_the_check(tmp_path: Path) -> None:
