@@ -13,6 +13,9 @@
 # then the sweeps published before cells kept their policies. Lane B (one process beside lane A, once the
 # seeds5 sweeps are done): PPO-DR and DDPG-DR at training seeds 1 and 2 at the same ω. Publish each
 # finished piece into results/ from the main checkout (python -m tools.publish …).
+# A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
+# main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and commit; the
+# next run prefills them.
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate

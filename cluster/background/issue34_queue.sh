@@ -13,6 +13,9 @@
 #
 # Publish from the main checkout: python -m tools.publish RUNS/grid_fixed_1to1 results/grid_fixed_1to1 (and
 # the same for the other three).
+# A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
+# main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and commit; the
+# next run prefills them.
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate

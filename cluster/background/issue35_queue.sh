@@ -13,6 +13,9 @@
 # Publish from the main checkout: python -m tools.publish RUNS/mania_TASK results/mania/TASK, and copy
 # RUNS/reference_ars/swimmer/seed=*.json to results/reference_ars/swimmer/, RUNS/peers/swimmer/* to
 # results/peers/swimmer/.
+# A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
+# main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and commit; the
+# next run prefills them.
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
