@@ -314,7 +314,8 @@ def test_windows_table_shows_the_lead_at_the_line_and_past_it_over_training_seed
     assert len(rows) == 2 + 2 + 2
     line, past = rows[2], rows[3]
     # seeds' means 31 and 32: 31.5 ± t(1) · 0.707 / √2 = ± 6.35; ARS − GLOSA = −(31.5 − 51) − (20 − 10) = +9.5
-    assert line.startswith("| weights 1/1 | as trained (the line, 0 m) | 31.50 ± 6.35 | 20.00 ± 0.00 |")
+    # no published config beside it: the window it was trained under is not guessed
+    assert line.startswith("| weights 1/1 | as trained | 31.50 ± 6.35 | 20.00 ± 0.00 |")
     assert "| **+9.50 ± 6.35** |" in line and "| **ARS ahead** | 0/0 | 2 |" in line
     # energy over the episodes that crossed: seed 1's cut first episode leaves 77 and 78 (mean 77.5), seed 0's 76
     assert past.startswith("| weights 1/1 | 100 m past the line | 76.75 ± 9.53 † |")

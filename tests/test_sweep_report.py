@@ -212,6 +212,10 @@ def test_a_cell_prefilled_from_a_gone_clone_counts_as_finished_by_its_pinned_dig
     assert here.cells[0].config.sha256() == json.loads((out / "cells" / trained.cell_id / "result.json").read_text())[
         "config_sha256"]
     assert SweepDir(out).finished_cells(here) == 1
+    pinned = (out / "cells" / trained.cell_id / "run" / "inputs.json").read_text()
+    (out / "cells" / trained.cell_id / "run" / "inputs.json").write_text(pinned[:-5])
+    with pytest.raises(ConfigError, match=r"run/inputs.json is damaged \(not JSON\)"):
+        SweepDir(out).finished_cells(here)
     (out / "cells" / trained.cell_id / "run" / "inputs.json").unlink()
     with pytest.raises(ConfigError, match=r"made with another config"):
         SweepDir(out).finished_cells(here)

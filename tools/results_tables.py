@@ -853,6 +853,16 @@ def meter_table(path: Path) -> str:
     return "\n".join(lines)
 
 
+def _trained_window(folder: Path, cell: dict[str, Any]) -> str:
+    """The energy/delay window the cell was trained and first evaluated under, from its published config
+    (`as trained` alone where the folder holds none)."""
+    config = folder / "cells" / cell["cell"] / "config.yaml"
+    if not config.exists():
+        return "as trained"
+    metres = float((yaml.safe_load(config.read_text()).get("mdp") or {}).get("meter_after_line") or 0.0)
+    return "as trained (the line, 0 m)" if metres == 0 else f"as trained ({metres:g} m past the line)"
+
+
 def windows_table(path: Path) -> str:
     """Policies trained with one energy/delay window (the cell's own, mdp.meter_after_line) and also evaluated
     under others (evaluate_in, e.g. past100): per grid point and window, ARS over the training seeds, GLOSA
@@ -864,7 +874,7 @@ def windows_table(path: Path) -> str:
              "| P(ARS > GLOSA) | verdict | cut (ARS/GLOSA) | training seeds |",
              "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|---|"]
     for _values, members in sweep_tables.by_grid_point(doc["cells"]):
-        windows = [("as trained (the line, 0 m)", members)] + [
+        windows = [(_trained_window(path.parent, members[0]), members)] + [
             (WINDOW_LABELS.get(label, label),
              [m | {"controllers": m["evaluated_in"][label]["controllers"]} for m in members])
             for label in members[0].get("evaluated_in", {})]

@@ -77,9 +77,7 @@ class SweepDir:
                     # does not make an old cell look different; a scenario file gone with the clone that
                     # trained it (a cell prefilled from results/) is named by the digest the run pinned.
                     saved = path.parent / "run" / CONFIG_FILE
-                    pinned = path.parent / "run" / INPUTS_FILE
-                    recorded = json.loads(pinned.read_text()) if pinned.exists() else None
-                    sha = load(saved).sha256(recorded) if saved.exists() else sha
+                    sha = load(saved).sha256(_pinned(path.parent / "run" / INPUTS_FILE)) if saved.exists() else sha
                 except ConfigError as err:  # its config.yaml no longer loads: say why, not just "unreadable"
                     raise ConfigError(f"finished cell {cell.cell_id}: {err}; remove the cell to train it again"
                                       ) from None
@@ -90,3 +88,13 @@ class SweepDir:
                                       "use another --out or remove it")
                 done += 1
         return done
+
+
+def _pinned(path: Path) -> dict[str, str] | None:
+    """A run's inputs.json (the digests of the files it read), None when it has none; damaged: named."""
+    if not path.exists():
+        return None
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        raise ConfigError(f"{path} is damaged (not JSON); remove the cell to train it again") from None
