@@ -17,6 +17,7 @@ import yaml
 
 from ars_dist import file_digests
 from ars_dist.config import canonical_json, from_dict
+from ars_dist.experiments import sweep_tables
 from ars_dist.store import provenance
 from tools import publish, results_tables
 
@@ -119,6 +120,39 @@ def test_sweep_results_name_their_commit_and_configs(path: Path) -> None:
         assert made["commit"] is None or _commit_exists(made["commit"]), cell_id
 
 
+TABLE_FILES = ("results.json", "results.csv", "results.md")
+
+
+@pytest.mark.parametrize("path", _provenances(), ids=lambda p: str(p.relative_to(REPO)))
+def test_published_sweep_tables_are_the_current_statistics_of_their_cells(path: Path, tmp_path: Path) -> None:
+    """A sweep run at an older commit carries that commit's tables (before issue 32: CIs pooled over the
+    training × test seed pairs); publish rebuilds them, and this fails on a folder copied without it."""
+    for name in TABLE_FILES:
+        shutil.copy2(path.parent / name, tmp_path / name)
+    folder = path.parent.relative_to(REPO)
+    assert not sweep_tables.rebuild_tables(tmp_path), f"{folder}: stale; python -m tools.publish --retable {folder}"
+
+
+def test_retable_rewrites_a_pooled_table_with_the_training_seed_statistics(tmp_path: Path) -> None:
+    folder = tmp_path / "table3"
+    folder.mkdir()
+    for name in TABLE_FILES:
+        shutil.copy2(REPO / "results/table3" / name, folder / name)
+    doc = json.loads((folder / "results.json").read_text())
+    row = next(r for r in doc["rows"] if r["mdp.weights"] == {"energy": 2.0, "delay": 1.0})
+    row["ars_minus_glosa_return_ci95"] = 10.884213566634793  # the pooled CI this folder once published
+    (folder / "results.json").write_text(json.dumps(doc))
+    (folder / "results.md").write_text("| 2.0/1.0 | +45.15 ± 10.88 |\n")
+    assert publish.main(["--retable", str(folder)]) == 0
+    rebuilt = next(r for r in json.loads((folder / "results.json").read_text())["rows"]
+                   if r["mdp.weights"] == {"energy": 2.0, "delay": 1.0})
+    assert rebuilt["ars_minus_glosa_seeds"] == 3
+    assert rebuilt["ars_minus_glosa_return_ci95"] == pytest.approx(68.4, abs=0.05)  # t over 3 training seeds
+    assert "| 2.0/1.0 | 3 |" in (folder / "results.md").read_text()
+    assert "+45.15 ± 68.4" in (folder / "results.md").read_text()
+    assert publish.main(["--retable", str(tmp_path / "nowhere")]) == 2
+
+
 @pytest.mark.parametrize("path", _provenances(sweeps=False), ids=lambda p: str(p.relative_to(REPO)))
 def test_other_results_name_an_existing_commit_and_their_command(path: Path) -> None:
     prov = json.loads(path.read_text())
@@ -132,7 +166,9 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path, capsys: py
     for name in ("results.csv", "results.md"):
         (sweep / name).write_text(name)
     made = {"commit": "abc", "wall_s": 12.5}
-    (sweep / "results.json").write_text(json.dumps({"cells": [{"cell": "seed=0", "provenance": made}]}))
+    cell = {"cell": "seed=0", "values": {"seed": 0}, "split": "test", "seeds": [200000],
+            "controllers": {"ars": {"return": -7.0}}, "provenance": made}
+    (sweep / "results.json").write_text(json.dumps({"sweep": "s", "rows": [], "cells": [cell]}))
     (sweep / "provenance.json").write_text(json.dumps({"wall_s": 1.0}))  # a resumed sweep's last invocation
     (run / "config.yaml").write_text("name: s\n")
     (run / "policy.npz").write_bytes(b"PK")
@@ -149,7 +185,8 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path, capsys: py
     # a republish that fails half-way (a cell's result unreadable) leaves the published folder as it was
     dest = tmp_path / "results" / "s"
     before = {str(p.relative_to(dest)): p.read_bytes() for p in dest.rglob("*") if p.is_file()}
-    (sweep / "results.md").write_text("changed")
+    cell["controllers"]["ars"]["return"] = -5.0
+    (sweep / "results.json").write_text(json.dumps({"sweep": "s", "rows": [], "cells": [cell]}))
     (sweep / "cells" / "seed=0" / "result.json").unlink()
     (sweep / "cells" / "seed=0" / "result.json").mkdir()  # copy2 of a directory: IsADirectoryError
     with pytest.raises(IsADirectoryError):
@@ -160,7 +197,9 @@ def test_publish_copies_the_small_files_of_every_cell(tmp_path: Path, capsys: py
     (sweep / "cells" / "seed=0" / "result.json").rmdir()
     (sweep / "cells" / "seed=0" / "result.json").write_text("{}")
     publish.publish(sweep, dest)
-    assert (dest / "results.md").read_text() == "changed"
+    # its tables rebuilt from the cells with the current statistics, whatever the sweep's commit wrote
+    assert json.loads((dest / "results.json").read_text())["rows"][0]["ars_return"] == -5.0
+    assert "| 1 | -5.0 |" in (dest / "results.md").read_text()
     assert sorted(p.name for p in dest.parent.iterdir()) == ["s"]
     # a folder that is no finished sweep: a one-line error naming what is missing, exit 2, nothing written
     assert publish.main([str(tmp_path / "nothing"), str(tmp_path / "results" / "t")]) == 2

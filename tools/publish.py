@@ -3,6 +3,8 @@
 `python -m tools.publish SWEEP_DIR results/NAME`: tables, provenance, each cell's resolved
 config, result (with its own provenance), file digests (inputs.json) and final policy (and best, where it
 has one), the report figures — no checkpoints, no MCAP.
+`python -m tools.publish --retable results/NAME…`: rewrite published tables (results.json's rows, .csv, .md)
+from their cells with the current statistics, the cells untouched (publish does it on every copy).
 `python -m tools.publish --bank SWEEP_DIR cluster/background/banked/NAME`: the same files of each cell that
 has finished, for a sweep that has not: a machine that does not outlive its session keeps (commits) what its
 sweep finished, and the queue's `prefill` puts those cells back, so the next session runs only the rest.
@@ -24,6 +26,7 @@ from pathlib import Path
 
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
+from ars_dist.experiments.sweep_tables import rebuild_tables
 
 CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "run/inputs.json", "result.json")
 
@@ -38,6 +41,7 @@ def publish(sweep_dir: Path, dest: Path) -> None:
         if dest.is_dir():  # a republish adds and replaces files; what only the earlier one had stays
             shutil.copytree(dest, staging, dirs_exist_ok=True)
         _copy(sweep_dir, staging)
+        rebuild_tables(staging)  # a sweep run at an older commit: its tables with the current statistics
         _swap_in(staging, dest)
     except BaseException:
         shutil.rmtree(staging, ignore_errors=True)
@@ -124,12 +128,33 @@ def exchange(a: Path, b: Path) -> bool:
     raise OSError(err, f"cannot put {a} in place of {b}: {os.strerror(err)}")
 
 
+def retable(folders: list[Path]) -> int:
+    """--retable: each folder's tables rebuilt in place; a folder that is not a sweep's is named, exit 2."""
+    if not folders:
+        print("usage: python -m tools.publish --retable results/NAME…", file=sys.stderr)
+        return 2
+    bad = [f for f in folders if not (f / "results.json").is_file()]
+    if bad:
+        print(f"error: {bad[0]} holds no results.json (not a sweep's folder)", file=sys.stderr)
+        return 2
+    for folder in folders:
+        try:
+            print(f"{folder}: {'rebuilt' if rebuild_tables(folder) else 'already current'}")
+        except (OSError, ValueError, KeyError) as exc:
+            print(f"error: {folder}/results.json: {exc}", file=sys.stderr)
+            return 2
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
-    banking = args[:1] == ["--bank"]
-    args = args[1:] if banking else args
+    banking, retabling = args[:1] == ["--bank"], args[:1] == ["--retable"]
+    args = args[1:] if banking or retabling else args
+    if retabling:
+        return retable([Path(a) for a in args])
     if len(args) != 2:
-        print("usage: python -m tools.publish [--bank] SWEEP_DIR results/NAME", file=sys.stderr)
+        print("usage: python -m tools.publish [--bank] SWEEP_DIR results/NAME | --retable results/NAME…",
+              file=sys.stderr)
         return 2
     try:
         if banking:

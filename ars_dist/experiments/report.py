@@ -445,7 +445,8 @@ def report_sweep(sweep_dir: Path, pool: WorkerPool, compare: dict[str, Path] | N
         "## Distributions over the evaluation episodes", "", "![distributions](distributions.png)", "",
         *(["## Delay and energy against the weights", "",
            *([f"Beside the sweep: {', '.join(f'{k} ({v})' for k, v in (compare or {}).items())}, one policy "
-              "trained and evaluated at each ω, band over its evaluation episodes.", ""] if compare else []),
+              "trained at each ω per training seed; band: the 95 % t CI over its training seeds where it has several "
+              "there, else over its evaluation episodes (one fixed policy).", ""] if compare else []),
            "![against the weights](weights.png)", ""] if by_weights else []),
         f"## Time–space diagrams (first training seed of {', '.join(picked)}; evaluation seed {seed})", "",
         "Platoon trajectories coloured by speed; the bar at the stop line is the ego's signal.", "",

@@ -9,6 +9,7 @@ import io
 import itertools
 import json
 from pathlib import Path
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -168,6 +169,21 @@ def write_tables(sweep: Sweep, results: list[dict[str, Any]], out: Path) -> list
     atomic_write_bytes(out / "results.csv", buffer.getvalue().encode())
     atomic_write_bytes(out / "results.md", markdown(sweep, rows).encode())
     return rows
+
+
+def rebuild_tables(folder: Path) -> bool:
+    """Rewrite a finished (or published) sweep's results.json rows, .csv and .md from the cells in its
+    results.json with the current statistics, the cells untouched: a sweep run at an older commit carries
+    the tables of that commit (before issue 32, CIs pooled over every training × test seed pair). True when
+    anything changed."""
+    doc = json.loads((folder / "results.json").read_text())
+    cells = doc["cells"]
+    spec: Any = SimpleNamespace(name=doc["sweep"], controllers=list(cells[0]["controllers"]) if cells else [],
+                                split=cells[0].get("split", "test") if cells else "test")
+    before = {name: (folder / name).read_bytes() for name in ("results.json", "results.csv", "results.md")
+              if (folder / name).is_file()}
+    write_tables(spec, cells, folder)
+    return any((folder / name).read_bytes() != data for name, data in before.items())
 
 
 def markdown(sweep: Sweep, rows: list[dict[str, Any]]) -> str:
