@@ -127,6 +127,31 @@ def test_a_cut_episode_shows_in_the_cut_column_and_a_dagger_in_every_table(tmp_p
     assert ctx[1].endswith(" †") and not ctx[4].endswith(" †") and ctx[-2] == "1 / 0"
 
 
+def test_the_contexts_table_over_a_network_set_names_the_held_out_intersections(tmp_path: Path) -> None:
+    # a generalist evaluated zero-shot on member 16 and on 16–17 drawn, a specialist trained on 16 per seed,
+    # 5 return units better on every test seed
+    cells = _cells()
+    held = {"16": ["16"], "heldout": ["16", "17"]}
+    general = [{**c, "values": {"seed": c["values"]["seed"]}, "provenance": {"wall_s": 1.0},
+                "evaluated_in": {k: {"overrides": {"scenario.network_names": v}, "controllers": c["controllers"]}
+                                 for k, v in held.items()}} for c in cells]
+    special = json.loads(json.dumps(cells))
+    for c in special:
+        c["values"] = {"scenario.network_names": ["16"], "seed": c["values"]["seed"]}
+        c["provenance"] = {"wall_s": 2.0}
+        c["controllers"]["ars"]["episodes"] = [{**e, "return": e["return"] + 5.0}
+                                                for e in c["controllers"]["ars"]["episodes"]]
+    for name, doc in (("generalist", general), ("specialists", special)):
+        (tmp_path / "set" / name).mkdir(parents=True)
+        (tmp_path / "set" / name / "results.json").write_text(json.dumps({"cells": doc}))
+    table = results_tables.render("contexts", "set", tmp_path).splitlines()
+    assert table[0].startswith("| intersection | one policy:") and "per-intersection policy" in table[0]
+    one, drawn, training = (line.split(" | ") for line in table[2:5])
+    assert one[0] == "| 16 (held out)" and one[7] == "-5.0 ± 0.0" and one[10] == "per-intersection ahead"
+    assert drawn[0] == "| 16, 17 (drawn per test seed)" and drawn[4] == "–"  # no specialist for the set
+    assert training[0] == "| the training intersections (drawn per test seed)"
+
+
 def test_the_actuation_table_pairs_per_test_seed_then_over_training_seeds(tmp_path: Path) -> None:
     # actuated: ARS loses 10, 20, 30 per episode on training seeds 0, 1, 2, GLOSA 5, IDM nothing; one cut
     fixed, actuated = _cells(), _cells(cut_seed=1)

@@ -731,10 +731,13 @@ def contexts_table(folder: Path) -> str:
     general = _load(folder / "generalist" / "results.json")["cells"]
     special = _load(folder / "specialists" / "results.json")["cells"]
     labels = list(general[0].get("evaluated_in", {})) if general else []
-    lines = ["| context | one policy: energy/veh (Wh) | delay/veh (s) | return | per-context policy: energy/veh (Wh) "
-             "| delay/veh (s) | return | one − per-context: return | energy (Wh) | delay (s) | verdict "
+    # a network set (scenario.network_names in the evaluate_in overrides): the contexts are intersections
+    networks = any("scenario.network_names" in general[0]["evaluated_in"][label]["overrides"] for label in labels)
+    noun = "intersection" if networks else "context"
+    lines = [f"| {noun} | one policy: energy/veh (Wh) | delay/veh (s) | return | per-{noun} policy: energy/veh (Wh) "
+             f"| delay/veh (s) | return | one − per-{noun}: return | energy (Wh) | delay (s) | verdict "
              "| IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) "
-             "| GLOSA return | one − GLOSA: return | verdict against GLOSA | cut (one / per-context) "
+             f"| GLOSA return | one − GLOSA: return | verdict against GLOSA | cut (one / per-{noun}) "
              "| training seeds |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---|---|"]
 
@@ -752,7 +755,7 @@ def contexts_table(folder: Path) -> str:
                                     diff.get(f"one_minus_own_{k}_ci95" + ("_one_policy" if one else "")), d)
                   + (" ¹" if one else "") for k, d in (("return", 1), ("energy_wh", 2), ("delay_s", 2))]
         cells.append(seed_stats.verdict(diff.get("one_minus_own_return"), diff.get("one_minus_own_return_ci95"),
-                                        diff.get("one_minus_own_seeds", 0), "one policy", "per-context")
+                                        diff.get("one_minus_own_seeds", 0), "one policy", f"per-{noun}")
                      if pairs else "–")
         for controller in ("idm", "glosa"):
             cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
@@ -770,13 +773,17 @@ def contexts_table(folder: Path) -> str:
         mine = [(c["values"]["seed"], c["evaluated_in"][label]["controllers"]) for c in general]
         theirs = [(c["values"]["seed"], c["controllers"]) for c in special
                   if all(overrides.get(k) == v for k, v in c["values"].items() if k != "seed")]
-        lines.append(row(label, mine, theirs))
-    lines.append(row("drawn (each test seed its own context)", [(c["values"]["seed"], c["controllers"])
-                                                                for c in general], []))
+        names = overrides.get("scenario.network_names") or []
+        shown = label if not networks else (f"{names[0]} (held out)" if len(names) == 1 else
+                                            f"{', '.join(names)} (drawn per test seed)")
+        lines.append(row(shown, mine, theirs))
+    drawn = ("the training intersections (drawn per test seed)" if networks else
+             "drawn (each test seed its own context)")
+    lines.append(row(drawn, [(c["values"]["seed"], c["controllers"]) for c in general], []))
     walls = [c["provenance"]["wall_s"] for c in general]
     special_walls = [c["provenance"]["wall_s"] for c in special]
     lines += ["", "ARS: mean ± 95 % CI over the training seeds (each the mean of its test episodes); "
-              "one − per-context: per training seed the mean paired difference over the test seeds (the same "
+              f"one − per-{noun}: per training seed the mean paired difference over the test seeds (the same "
               "seed's two policies), then mean ± 95 % t CI over the training seeds (a positive return, negative "
               "energy or delay favour the one policy; ¹ one training seed: the CI over its test seeds, of one "
               "fixed pair of policies); verdict: who is ahead beyond that CI, else level; IDM, "
@@ -785,7 +792,7 @@ def contexts_table(folder: Path) -> str:
               f"Wall time per cell (its training and all its evaluations; the sweep file's `parallel` cells at a "
               f"time on the pool): the "
               f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
-              f"(its evaluations in every context included); the per-context policies {sum(special_walls):.0f} s "
+              f"(its evaluations in every {noun} included); the per-{noun} policies {sum(special_walls):.0f} s "
               f"for all {len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
     return "\n".join(lines)
 
