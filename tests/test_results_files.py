@@ -436,7 +436,8 @@ def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) ->
 
     sweep = REPO / "results" / "table3"
     cells = report.evaluated_at_weights(REPO / "results" / "table3_drl", "ppo-dr", sweep)
-    assert len(cells) == 16  # the committed PPO-DR column: one evaluation per ω; three seeds at 1/6, 1/1, two at 6/1
+    # every committed PPO-DR evaluation is drawn (one per ω and training seed: 17 when three seeds at 1/6, 1/1, 6/1)
+    assert len(cells) == len(list((REPO / "results" / "table3_drl").glob("ppo-*/eval.json"))) >= 17
     doc = json.loads((REPO / "results" / "table3_drl" / "ppo-w6-1" / "eval.json").read_text())
     doc["seeds"] = doc["seeds"][1:] + [doc["seeds"][0] + 1000]  # other test seeds: not the same episodes
     (tmp_path / "w6-1").mkdir()
@@ -548,8 +549,11 @@ def test_every_results_folder_holds_the_policies_it_evaluated() -> None:
 
 
 def _network_cells() -> list[Path]:
+    """Published cells whose config names SUMO files: a network, or a network set (scenario.networks)."""
+    def scenario(config: Path) -> dict:
+        return yaml.safe_load(config.read_text()).get("scenario") or {}
     return sorted(c.parent for c in REPO.glob("results/**/cells/*/config.yaml")
-                  if (yaml.safe_load(c.read_text()).get("scenario") or {}).get("network"))
+                  if scenario(c).get("network") or scenario(c).get("networks"))
 
 
 @pytest.mark.parametrize("cell", _network_cells(), ids=lambda p: str(p.relative_to(REPO)))

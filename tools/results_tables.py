@@ -729,17 +729,19 @@ def contexts_table(folder: Path) -> str:
     per context energy and delay per vehicle and the return, and the one policy's loss against the
     per-context one paired by training seed and test seed."""
     general = _load(folder / "generalist" / "results.json")["cells"]
-    special = _load(folder / "specialists" / "results.json")["cells"]
+    # the specialists may land later than the generalist: until then their columns are "–"
+    special = (_load(folder / "specialists" / "results.json")["cells"]
+               if (folder / "specialists" / "results.json").is_file() else [])
     labels = list(general[0].get("evaluated_in", {})) if general else []
     # a network set (scenario.network_names in the evaluate_in overrides): the contexts are intersections
     networks = any("scenario.network_names" in general[0]["evaluated_in"][label]["overrides"] for label in labels)
     noun = "intersection" if networks else "context"
     lines = [f"| {noun} | one policy: energy/veh (Wh) | delay/veh (s) | return | per-{noun} policy: energy/veh (Wh) "
              f"| delay/veh (s) | return | one − per-{noun}: return | energy (Wh) | delay (s) | verdict "
-             "| IDM energy/veh (Wh) | IDM delay/veh (s) | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) "
+             "| IDM energy/veh (Wh) | IDM delay/veh (s) | IDM return | GLOSA energy/veh (Wh) | GLOSA delay/veh (s) "
              f"| GLOSA return | one − GLOSA: return | verdict against GLOSA | cut (one / per-{noun}) "
              "| training seeds |",
-             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|---|---|"]
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---|---|---|"]
 
     def row(label: str, mine: list[tuple[int, dict[str, Any]]], theirs: list[tuple[int, dict[str, Any]]]) -> str:
         base = mine[0][1] if mine else {}
@@ -757,8 +759,9 @@ def contexts_table(folder: Path) -> str:
         cells.append(seed_stats.verdict(diff.get("one_minus_own_return"), diff.get("one_minus_own_return_ci95"),
                                         diff.get("one_minus_own_seeds", 0), "one policy", f"per-{noun}")
                      if pairs else "–")
-        for controller in ("idm", "glosa"):
-            cells += [_pm(_stats(base.get(controller), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
+        cells += [_pm(_stats(base.get("idm"), k), d) for k, d in
+                  (("energy_per_vehicle_wh", 2), ("delay_per_vehicle_s", 2), ("return", 1))]
+        cells += [_pm(_stats(base.get("glosa"), k)) for k in ("energy_per_vehicle_wh", "delay_per_vehicle_s")]
         cells += _against_glosa(mine)
         cuts = [sum(c["ars"].get("cut_episodes", 0) for _seed, c in group) for group in (mine, theirs)]
         cells.append(f"{cuts[0]} / {cuts[1] if theirs else '–'}")
@@ -792,8 +795,10 @@ def contexts_table(folder: Path) -> str:
               f"Wall time per cell (its training and all its evaluations; the sweep file's `parallel` cells at a "
               f"time on the pool): the "
               f"one policy {sum(walls) / len(walls):.0f} s on average over {len(walls)} training seeds "
-              f"(its evaluations in every {noun} included); the per-{noun} policies {sum(special_walls):.0f} s "
-              f"for all {len(special_walls)} cells ({sum(special_walls) / max(1, len(special_walls)):.0f} s each)."]
+              f"(its evaluations in every {noun} included); "
+              + (f"the per-{noun} policies {sum(special_walls):.0f} s for all {len(special_walls)} cells "
+                 f"({sum(special_walls) / len(special_walls):.0f} s each)." if special_walls else
+                 f"the per-{noun} policies are not published yet.")]
     return "\n".join(lines)
 
 
