@@ -27,5 +27,6 @@ all="grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1
      resco_ingolstadt1_at_start resco_cologne1_at_start"
 for sweep in ${SWEEPS:-$all}; do
   prefill "$sweep"
+  case $sweep in intersections_*) prefill "intersections/${sweep#intersections_}" "$sweep";; esac  # published there
   step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
 done
