@@ -26,7 +26,8 @@ sweep() { local name=$1; shift; prefill "$name"
 drl() {  # algo energy delay seed: train at that ω and training seed, then evaluate on the 25 test seeds
   local algo=$1 e=$2 d=$3 s=$4; local name=$algo-w${e%.0}-${d%.0}-s$s; local out=$runs/table3_drl/$name
   [ -e "results/table3_drl/$name/eval.json" ] && return 0  # published (copied into results/table3_drl/NAME)
-  local extra="--net-arch 64,64"; [ "$algo" = ppo ] && extra="--gae-lambda 1.0"
+  # DDPG resumes a run cut off with its machine from its last checkpoint (--resume); PPO reruns (minutes)
+  local extra="--net-arch 64,64 --resume"; [ "$algo" = ppo ] && extra="--gae-lambda 1.0"
   step "train-$name" python -m ars_workers.examples.drl_baseline configs/quickstart.yaml --algo "$algo" \
     --set mdp.reward=distributed --set mdp.weights.energy="$e" --set mdp.weights.delay="$d" --set seed="$s" \
     --gamma 1.0 $extra --timesteps 375000 --eval-every 25000 --label "$algo" --out "$out"

@@ -11,6 +11,10 @@ runs `--eval-episodes` validation episodes (from `eval.seeds_from`), and `curve.
 to the environment steps and the wall-clock — the x axes of the paper's Fig. 5. Training episodes draw
 their seeds from the training range. One process, one simulation, no Ray: what another library sees of
 our MDP. The export is checked against SB3's own deterministic action on one episode before it is written.
+
+DDPG and TD3 (an hour's training on 2 cores) checkpoint every `--checkpoint-every` environment steps at an
+episode boundary (drl_checkpoint.py); `--resume` continues a run its machine cut off from its last checkpoint
+and ends with the policy the uninterrupted run ends with, bit for bit. PPO runs in minutes: rerun it.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ from ars_dist.algo import mlp_policy
 from ars_dist.config import Config, ConfigError, load
 from ars_dist.store import mlp_files, provenance
 from ars_dist.store.run_files import atomic_write_bytes, json_text
+from ars_workers.examples import drl_checkpoint
 
 ALGOS = ("ppo", "ddpg", "td3")
 MODULE = "ars_workers.examples.drl_baseline"
@@ -101,7 +106,7 @@ def evaluate(model: Any, vec_normalize: Any, env: Any, seeds: list[int]) -> dict
 
 def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: float | None,
           gae_lambda: float = 0.95, net_arch: list[int] | None = None, train_freq: int = 1,
-          gradient_steps: int = 1) -> Any:
+          gradient_steps: int = 1, learning_starts: int = 5_000) -> Any:
     """The SB3 model; `net_arch`, `train_freq` and `gradient_steps` default to SB3's own choices."""
     from stable_baselines3 import DDPG, PPO, TD3
     from stable_baselines3.common.noise import NormalActionNoise
@@ -118,7 +123,7 @@ def build(algo: str, vec: Any, config: Config, gamma: float, learning_rate: floa
     cls = DDPG if algo == "ddpg" else TD3
     # train_freq/gradient_steps: SB3 updates once per env step; on 2 shared cores that is 35 ms a step
     # for TD3's 400-300 nets, so the budget in wall-clock is a tuning choice, recorded in training.json.
-    return cls("MlpPolicy", vec, action_noise=noise, buffer_size=300_000, learning_starts=5_000,
+    return cls("MlpPolicy", vec, action_noise=noise, buffer_size=300_000, learning_starts=learning_starts,
                train_freq=train_freq, gradient_steps=gradient_steps, **common)
 
 
@@ -147,6 +152,13 @@ def main(argv: list[str] | None = None) -> int:
                    help="hidden layer sizes of actor and critic (default SB3's: 64,64 PPO, 400,300 DDPG/TD3)")
     p.add_argument("--train-freq", type=int, default=1, help="DDPG/TD3: env steps between updates (SB3's 1)")
     p.add_argument("--gradient-steps", type=int, default=1, help="DDPG/TD3: gradient steps per update (SB3's 1)")
+    p.add_argument("--learning-starts", type=int, default=5000,
+                   help="DDPG/TD3: random-action steps before the first update (default 5000)")
+    p.add_argument("--checkpoint-every", type=int,
+                   help="DDPG/TD3: env steps between checkpoints, taken at the next episode end "
+                        "(default 25000; 0: none)")
+    p.add_argument("--resume", action="store_true",
+                   help="DDPG/TD3: continue OUT's run from its last checkpoint (from the start if it has none)")
     p.add_argument("--eval-every", type=int, default=25000, help="validation evaluation period (env steps)")
     p.add_argument("--eval-episodes", type=int,
                    help="validation episodes per evaluation (default eval.episodes: the seeds ARS's evaluations use)")
@@ -163,6 +175,13 @@ def main(argv: list[str] | None = None) -> int:
     counts = (("timesteps", args.timesteps), ("eval-every", args.eval_every), ("eval-episodes", args.eval_episodes),
               ("train-freq", args.train_freq), ("gradient-steps", args.gradient_steps))
     problems = [f"--{name} must be ≥ 1" for name, v in counts if v < 1]
+    off_policy = args.algo != "ppo"
+    if args.checkpoint_every is None:
+        args.checkpoint_every = 25000 if off_policy else 0
+    if args.learning_starts < 0 or args.checkpoint_every < 0:
+        problems.append("--learning-starts and --checkpoint-every must be ≥ 0")
+    if not off_policy and (args.resume or args.checkpoint_every):
+        problems.append("--resume and --checkpoint-every are for DDPG and TD3 (PPO trains in minutes: rerun it)")
     if not 0 < args.gamma <= 1:
         problems.append("--gamma must be in (0, 1]")
     if not 0 <= args.gae_lambda <= 1:
@@ -172,6 +191,25 @@ def main(argv: list[str] | None = None) -> int:
     if problems:
         print(f"error: {problems[0]}", file=sys.stderr)
         return 2
+    # what a checkpoint must share with the run that resumes it (--checkpoint-every changes no result)
+    settings = {"config_sha256": config.sha256(), "algo": args.algo, "timesteps": args.timesteps,
+                "gamma": args.gamma, "learning_rate": args.learning_rate, "net_arch": args.net_arch,
+                "train_freq": args.train_freq, "gradient_steps": args.gradient_steps,
+                "learning_starts": args.learning_starts, "eval_every": args.eval_every,
+                "eval_episodes": args.eval_episodes, "label": label}
+    pointer = drl_checkpoint.latest(args.out)
+    if pointer is not None and not args.resume:
+        print(f"error: {args.out} holds a checkpoint at {pointer['env_steps']} env steps: pass --resume to "
+              "continue it, or use a fresh --out", file=sys.stderr)
+        return 2
+    if pointer is not None:
+        made_with = json.loads((args.out / pointer["dir"] / "state.json").read_text())["extra"]["settings"]
+        differs = [k for k in settings if made_with.get(k) != settings[k]]
+        if differs:
+            k = differs[0]
+            print(f"error: {args.out}'s checkpoint was made with {k} {made_with.get(k)!r}, not {settings[k]!r}: "
+                  "resume with the run's own arguments, or use a fresh --out", file=sys.stderr)
+            return 2
     try:
         import torch
         from stable_baselines3.common.callbacks import BaseCallback
@@ -193,25 +231,57 @@ def main(argv: list[str] | None = None) -> int:
                        gamma=args.gamma)
     vec.seed(config.seed)
     model = build(args.algo, vec, config, args.gamma, args.learning_rate, args.gae_lambda, args.net_arch,
-                  args.train_freq, args.gradient_steps)
+                  args.train_freq, args.gradient_steps, args.learning_starts)
     seeds = [config.eval.seeds_from + i for i in range(args.eval_episodes)]
     if seeds[-1] > config.seeds.validation[1]:
         print(f"error: --eval-episodes {args.eval_episodes} from eval.seeds_from runs past the validation range",
               file=sys.stderr)
         return 2
     curve_path = args.out / "curve.jsonl"
-    curve_path.write_text("")
-    train_wall = [0.0]
+    resumed: dict[str, Any] = {"next_eval": args.eval_every, "train_wall_s": 0.0, "elapsed_s": 0.0, "curve": [],
+                               "resumed_at": []}
+    if pointer is not None:
+        try:
+            resumed = drl_checkpoint.restore(args.out, model, vec, monitor)
+        except drl_checkpoint.CheckpointError as err:
+            print(f"error: {err}", file=sys.stderr)
+            return 2
+        resumed["resumed_at"].append(int(model.num_timesteps))
+        print(f"resuming {args.out} at {model.num_timesteps} env steps", file=sys.stderr)
+    elif args.resume:
+        print(f"no checkpoint in {args.out}: training from the start", file=sys.stderr)
+    curve_rows: list[dict[str, Any]] = resumed["curve"]
+    atomic_write_bytes(curve_path, "".join(json_text(row) + "\n" for row in curve_rows).encode())
+    train_wall = [resumed["train_wall_s"]]
+    elapsed_before = resumed["elapsed_s"]  # the time of the processes this run resumed, up to each checkpoint
 
     class Curve(BaseCallback):
-        """Every eval_every steps: the validation score, with steps and training wall-clock (eval excluded)."""
+        """Every eval_every steps: the validation score, with steps and training wall-clock (eval and
+        checkpoints excluded); every checkpoint_every steps, at the next episode end, a checkpoint."""
 
         def __init__(self) -> None:
             super().__init__()
             self.last = time.perf_counter()
-            self.next = args.eval_every
+            self.next = resumed["next_eval"]
+            self.next_checkpoint = (model.num_timesteps // args.checkpoint_every + 1) * args.checkpoint_every \
+                if args.checkpoint_every else None
+            self.episode_ended = False
+
+        def _on_rollout_start(self) -> None:
+            # between two steps of learn: the last transition stored and trained on, the env just reset
+            if self.next_checkpoint is None or not self.episode_ended or self.num_timesteps < self.next_checkpoint:
+                return
+            now = time.perf_counter()
+            train_wall[0] += now - self.last
+            extra = {"settings": settings, "next_eval": self.next, "train_wall_s": train_wall[0],
+                     "elapsed_s": elapsed_before + now - started, "curve": curve_rows,
+                     "resumed_at": resumed["resumed_at"]}
+            drl_checkpoint.save(args.out, model, vec, monitor, extra)
+            self.next_checkpoint = (self.num_timesteps // args.checkpoint_every + 1) * args.checkpoint_every
+            self.last = time.perf_counter()
 
         def _on_step(self) -> bool:
+            self.episode_ended = bool(self.locals["dones"][0])
             if self.num_timesteps >= self.next:
                 self.next += args.eval_every
                 train_wall[0] += time.perf_counter() - self.last
@@ -222,12 +292,14 @@ def main(argv: list[str] | None = None) -> int:
                        "train_return_last10": float(np.mean(returns[-10:])) if returns else None,
                        "validation": evaluate(model, vec, eval_env, seeds)}
                 vec.training = True
+                curve_rows.append(row)
                 with open(curve_path, "a") as fh:
                     fh.write(json_text(row) + "\n")
                 self.last = time.perf_counter()
             return True
 
-    model.learn(total_timesteps=args.timesteps, callback=Curve())
+    model.learn(total_timesteps=args.timesteps - model.num_timesteps, callback=Curve(),
+                reset_num_timesteps=pointer is None)
     vec.training = False
     spec = export_actor(model, vec, list(train_env.platoon.observation_names), label)
     worst = check_export(spec, model, vec, eval_env, seed=config.seeds.validation[0])
@@ -241,14 +313,18 @@ def main(argv: list[str] | None = None) -> int:
                "gae_lambda": args.gae_lambda if args.algo == "ppo" else None,
                "learning_rate": args.learning_rate, "net_arch": args.net_arch,
                "train_freq": args.train_freq if args.algo != "ppo" else None,
-               "gradient_steps": args.gradient_steps if args.algo != "ppo" else None, "episodes": len(returns),
+               "gradient_steps": args.gradient_steps if args.algo != "ppo" else None,
+               "learning_starts": args.learning_starts if args.algo != "ppo" else None,
+               "resumed_at_env_steps": resumed["resumed_at"], "episodes": len(returns),
                "last_10_returns_mean": float(np.mean(returns[-10:])) if returns else None,
                "final_validation": evaluate(model, vec, eval_env, seeds),
                "export_max_abs_diff": worst, "policy": str(policy_path), "config_sha256": config.sha256(),
                "config": config.to_dict(),
                "provenance": provenance.collect(["python", "-m", MODULE, *(argv or sys.argv[1:])],
-                                                time.perf_counter() - started, {"config": config.sha256()})}
+                                                elapsed_before + time.perf_counter() - started,
+                                                {"config": config.sha256()})}
     atomic_write_bytes(args.out / "training.json", json_text(summary, indent=1).encode())
+    drl_checkpoint.remove(args.out)
     train_env.close()
     eval_env.close()
     print(json.dumps({k: summary[k] for k in ("algo", "timesteps", "episodes", "final_validation")}))
