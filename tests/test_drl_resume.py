@@ -17,11 +17,11 @@ import pytest
 from tests.helpers import CONFIGS
 
 MODULE = "ars_workers.examples.drl_baseline"
-# 1+1 platoon, ~140 steps an episode: updates start at 1000 steps, checkpoints every 1000, the run ends at
-# 3000, so a kill after the first checkpoint leaves over a thousand steps (and their updates) to redo
+# 1+1 platoon, ~140 steps an episode: updates start at 500 steps, checkpoints every 700, the run ends at
+# 2000, so a kill after the first checkpoint leaves over a thousand steps (and their updates) to redo
 ARGS = [str(CONFIGS / "quickstart.yaml"), "--set", "scenario.platoon.hdvs=1", "--algo", "ddpg",
-        "--net-arch", "32,32", "--gamma", "1.0", "--timesteps", "3000", "--learning-starts", "1000",
-        "--checkpoint-every", "1000", "--eval-every", "1500", "--eval-episodes", "1"]
+        "--net-arch", "32,32", "--gamma", "1.0", "--timesteps", "2000", "--learning-starts", "500",
+        "--checkpoint-every", "700", "--eval-every", "1000", "--eval-episodes", "1"]
 
 
 def _train(out: Path, *extra: str) -> subprocess.CompletedProcess:
@@ -49,7 +49,7 @@ def test_killed_ddpg_resumes_to_the_uninterrupted_policy(tmp_path: Path) -> None
         proc.wait()
     pointer = json.loads((cut / "checkpoint.json").read_text())
     assert not (cut / "policy.npz").exists()  # cut off before the end, else this test proves nothing
-    assert 1000 <= pointer["env_steps"] < 3000
+    assert 700 <= pointer["env_steps"] < 1400
 
     fresh = _train(cut)  # not asked to resume: refused, the checkpoint kept
     assert fresh.returncode == 2
@@ -70,7 +70,7 @@ def test_killed_ddpg_resumes_to_the_uninterrupted_policy(tmp_path: Path) -> None
     assert ta["last_10_returns_mean"] == tb["last_10_returns_mean"]
     strip = [{k: v for k, v in json.loads(line).items() if k != "train_wall_s"}
              for d in (whole, cut) for line in (d / "curve.jsonl").read_text().splitlines()]
-    assert [row["env_steps"] for row in strip] == [1500, 3000, 1500, 3000] and strip[:2] == strip[2:]
+    assert [row["env_steps"] for row in strip] == [1000, 2000, 1000, 2000] and strip[:2] == strip[2:]
     assert not (cut / "checkpoint.json").exists()
 
 
