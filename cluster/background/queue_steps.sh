@@ -6,6 +6,10 @@
 #                        cluster/background/banked/SWEEP (python -m tools.publish --bank), with their policy,
 #                        count as finished in $runs/SWEEP (default NAME), so a sweep resumed on a fresh
 #                        machine skips them
+# The queue is its own session (setsid), and with the kernel's autogroup scheduling a session's nice value,
+# not its processes', sets its share against other sessions: nice -n 19 alone leaves a queue an equal share
+# beside a test run. Lower the whole session (Ray's workers included) so foreground work keeps the cores.
+[ -w /proc/self/autogroup ] && { echo 19 > /proc/self/autogroup; } 2>/dev/null
 step() { local name=$1; shift; [ -e "$log/done.$name" ] && return 0
   echo "$(date -u +%FT%TZ) start $name" >> "$log/queue.log"
   nice -n 5 "$@" >> "$log/$name.log" 2>&1; local rc=$?
