@@ -10,6 +10,8 @@
 #   setsid nohup cluster/background/issue34_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
 #
 # SWEEPS="meter_quickstart meter_grid" runs only those, in that order (two queues side by side, one per core).
+# GRID='scenario.network_names=[["19"],["18"]]' runs part of a sweep's grid (one lane of a sweep split over
+# two queues, each with its own RUNS and LOGS; bank both into the same cluster/background/banked/SWEEP).
 #
 # Publish from the main checkout: python -m tools.publish RUNS/grid_fixed_1to1 results/grid_fixed_1to1 (and
 # the same for the other three).
@@ -28,5 +30,5 @@ all="grid_fixed_1to1 grid_actuated_1to1 grid_fixed_1to1_residual grid_actuated_1
 for sweep in ${SWEEPS:-$all}; do
   prefill "$sweep"
   case $sweep in intersections_*) prefill "intersections/${sweep#intersections_}" "$sweep";; esac  # published there
-  step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep"
+  step "sweep-$sweep" ars-dist sweep "configs/sweeps/$sweep.yaml" --out "$runs/$sweep" ${GRID:+--grid "$GRID"}
 done
