@@ -81,3 +81,19 @@ def test_resume_is_refused_for_ppo(tmp_path: Path) -> None:
     assert out.stderr.strip().splitlines()[-1] == (
         "error: --resume and --checkpoint-every are for DDPG and TD3 (PPO trains in minutes: rerun it)")
     assert not (tmp_path / "ppo").exists()
+
+
+def test_a_damaged_checkpoint_is_named_and_nothing_is_written(tmp_path: Path) -> None:
+    out = tmp_path / "ddpg"
+    out.mkdir()
+    (out / "checkpoint.json").write_text("{not json")
+    run = subprocess.run([sys.executable, "-m", MODULE, *ARGS, "--out", str(out), "--resume"],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2
+    assert run.stderr.strip().splitlines()[-1] == (
+        f"error: {out / 'checkpoint.json'} is unreadable: delete it and the checkpoint-* folders to start again")
+    (out / "checkpoint.json").write_text('{"dir": "checkpoint-700", "env_steps": 700}')  # its folder gone
+    run = subprocess.run([sys.executable, "-m", MODULE, *ARGS, "--out", str(out), "--resume"],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 2 and "checkpoint-700/state.json is missing or unreadable" in run.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["checkpoint.json"]  # no curve, no policy

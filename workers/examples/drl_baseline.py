@@ -197,13 +197,17 @@ def main(argv: list[str] | None = None) -> int:
                 "train_freq": args.train_freq, "gradient_steps": args.gradient_steps,
                 "learning_starts": args.learning_starts, "eval_every": args.eval_every,
                 "eval_episodes": args.eval_episodes, "label": label}
-    pointer = drl_checkpoint.latest(args.out)
+    try:
+        pointer = drl_checkpoint.latest(args.out)
+    except drl_checkpoint.CheckpointError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
     if pointer is not None and not args.resume:
         print(f"error: {args.out} holds a checkpoint at {pointer['env_steps']} env steps: pass --resume to "
               "continue it, or use a fresh --out", file=sys.stderr)
         return 2
     if pointer is not None:
-        made_with = json.loads((args.out / pointer["dir"] / "state.json").read_text())["extra"]["settings"]
+        made_with = pointer["state"]["extra"]["settings"]
         differs = [k for k in settings if made_with.get(k) != settings[k]]
         if differs:
             k = differs[0]

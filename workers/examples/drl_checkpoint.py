@@ -32,9 +32,22 @@ class CheckpointError(Exception):
 
 
 def latest(out: Path) -> dict[str, Any] | None:
-    """The pointer to OUT's latest complete checkpoint, or None when it has none."""
+    """The pointer to OUT's latest complete checkpoint (with its state.json under "state"), or None when it
+    has none; a damaged pointer or state names the file (CheckpointError)."""
     path = out / POINTER
-    return json.loads(path.read_text()) if path.exists() else None
+    if not path.exists():
+        return None
+    try:
+        pointer = json.loads(path.read_text())
+        state_path = out / pointer["dir"] / "state.json"
+    except (OSError, ValueError, KeyError, TypeError):
+        raise CheckpointError(f"{path} is unreadable: delete it and the checkpoint-* folders to start again") from None
+    try:
+        pointer["state"] = json.loads(state_path.read_text())
+        pointer["state"]["extra"]["settings"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise CheckpointError(f"{state_path} is missing or unreadable: delete {path} to start again") from None
+    return pointer
 
 
 def save(out: Path, model: Any, vec: Any, monitor: Any, extra: dict[str, Any]) -> Path:
@@ -88,7 +101,7 @@ def restore(out: Path, model: Any, vec: Any, monitor: Any) -> dict[str, Any]:
     if pointer is None:
         raise CheckpointError(f"{out} holds no {POINTER}")
     folder = out / pointer["dir"]
-    state = json.loads((folder / "state.json").read_text())
+    state = pointer["state"]
     arrays = np.load(folder / "arrays.npz")
     model.set_parameters(str(folder / "model.zip"), exact_match=True, device="cpu")
     model.load_replay_buffer(folder / "replay_buffer.pkl")
