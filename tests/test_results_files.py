@@ -433,6 +433,20 @@ def test_drl_columns_refuse_an_evaluation_of_another_mdp_than_the_sweeps(tmp_pat
         results_tables.drl_weights_table(tmp_path, REPO / "results" / "table3" / "results.json")
 
 
+def test_drl_beside_a_sweep_of_three_ratios_keeps_only_those(tmp_path: Path) -> None:
+    """The deep-RL runs beside the 5-seed sweep (ω 1/6, 1/1, 6/1): an evaluation at 1/2 is left out, not an
+    error as in Table III's columns, and ARS's 6/1 mean is over the sweep's 5 training seeds."""
+    for name in ("ppo-w6-1", "ppo-w1-2"):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "eval.json").write_text((REPO / "results" / "table3_drl" / name / "eval.json").read_text())
+    sweep = REPO / "results" / "seeds5_linear" / "results.json"
+    with pytest.raises(ValueError, match=r"ppo-w1-2/eval.json is evaluated at ω 1/2, where .* has no cell"):
+        results_tables.drl_weights_table(tmp_path, sweep)
+    rows = [line for line in results_tables.drl_beside_table(tmp_path, sweep).splitlines() if line.startswith("| ")]
+    assert [r.split(" | ")[0] for r in rows[1:]] == ["| 6/1"]  # the header, then the one row
+    assert rows[1].split(" | ")[6] == "78.31 ± 7.97"  # ARS's 6/1 delay over its 5 training seeds
+
+
 def test_fig10_lines_beside_the_sweep_are_the_sweeps_episodes(tmp_path: Path) -> None:
     """Fig. 10 draws a baseline beside ARS only when each ω's evaluation has the sweep's MDP and test seeds."""
     from ars_dist.experiments import report

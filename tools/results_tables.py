@@ -384,7 +384,7 @@ def drl_tuning_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
-def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
+def drl_weights_table(folder: Path, sweep: Path | None = None, sweep_ratios_only: bool = False) -> str:
     """Table III's DRL columns: a deep-RL baseline trained and evaluated at each ω (folder/*/eval.json, one
     `ars-dist eval --json` per training seed), next to the paper's PPO-with-DR and DDPG columns; with `sweep`
     (an ARS weights sweep's results.json, same MDP and test seeds), ARS beside it and ARS − baseline with the
@@ -402,6 +402,8 @@ def drl_weights_table(folder: Path, sweep: Path | None = None) -> str:
     for path in sorted(folder.glob("*/eval.json")):
         doc = _load(path)
         ratio, label = sweep_tables.weights_label(sweep_tables.evaluated_weights(path, doc))
+        if sweep_ratios_only and label not in ars:
+            continue
         training = path.parent / "training.json"
         wall = _load(training)["provenance"]["wall_s"] if training.is_file() else None
         if sweep:
@@ -465,6 +467,12 @@ def _drl_weights_row(name: str, label: str, runs: list[tuple[dict[str, Any], flo
             f"{beside['delay_per_vehicle_s']} {paper(ppo, 1)} | {paper(ddpg, 1)} | "
             f"{own('energy_per_vehicle_wh')}{' †' if cut else ''} |{beside['energy_per_vehicle_wh']} "
             f"{_num(mean_stops)} | {cut} | {ret_text} |{paired} {wall} |")
+
+
+def drl_beside_table(folder: Path, sweep: Path) -> str:
+    """The deep-RL baselines beside an ARS sweep of a few ω (the 5-seed sweeps at 1/6, 1/1, 6/1): Table
+    III's DRL columns at the sweep's ω only."""
+    return drl_weights_table(folder, sweep, sweep_ratios_only=True)
 
 
 def bench_env_table(path: Path) -> str:
@@ -1015,6 +1023,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "bench_growth": bench_growth_table, "eval": eval_table, "per_seed": per_seed_table,
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
+         "drl_beside": drl_beside_table,
          "implementations": implementations_table, "peers": peers_table,
          "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table,
          "windows": windows_table}
