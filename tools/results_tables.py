@@ -422,8 +422,9 @@ def drl_weights_table(folder: Path, sweep: Path | None = None, sweep_ratios_only
                  "controller: the difference of the two learners' means over their runs (each run the mean of its "
                  "test episodes, both on the same test seeds) with the 95 % Welch t CI, which needs two runs of "
                  "each; P(ARS > controller): over all pairs of runs, with its 95 % CI (Wilson against one run, "
-                 "stratified bootstrap otherwise); verdict: who is ahead beyond the CI, else level, and not "
-                 "established with one run of either learner" if sweep else "")
+                 "stratified bootstrap otherwise: [1.00–1.00] or [0.00–0.00] when every pair of runs agrees, as "
+                 "resampling the runs cannot show a spread they do not hold); verdict: who is ahead beyond the CI, "
+                 "else level, and not established with one run of either learner" if sweep else "")
               + "; train wall: the training's one process (its validation episodes included), summed over runs, – "
               "where the training files live elsewhere (see the eval's provenance command). † some episodes did "
               "not end with the platoon across."]
