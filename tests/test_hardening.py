@@ -464,3 +464,23 @@ def test_a_sigkilled_drivers_ray_processes_are_gone_within_seconds(tmp_path: Pat
     while time.monotonic() < deadline and any(orphan_reaper.start_ticks(p) == t for p, t in ours.items()):
         time.sleep(0.5)
     assert [p for p, t in ours.items() if orphan_reaper.start_ticks(p) == t] == []
+
+
+def test_a_banked_run_resumes_to_the_theta_of_an_uncut_one(tmp_path: Path) -> None:
+    """A training longer than a session is banked (`tools.publish --bank-run`: its files and newest
+    checkpoint only) and resumed from the bank on another machine: the same θ as the run never cut."""
+    from tools import publish
+
+    cut = _cli("train", str(_toy_config(tmp_path, iterations=2)), "--out", "cut", cwd=tmp_path)
+    assert cut.returncode == 0, cut.stderr
+    assert publish.main(["--bank-run", str(tmp_path / "cut"), str(tmp_path / "bank" / "seed=0")]) == 0
+    banked = tmp_path / "bank" / "seed=0"
+    assert [p.name for p in (banked / "checkpoints").iterdir()] == ["ckpt-000002"]  # the newest only
+    assert (banked / "metrics.jsonl").read_text() == (tmp_path / "cut" / "metrics.jsonl").read_text()
+    shutil.rmtree(tmp_path / "cut")  # the machine that ran it is gone
+    resumed = _cli("train", "--resume", str(banked), "--set", "ars.iterations=4", "--force", cwd=tmp_path)
+    assert resumed.returncode == 0, resumed.stderr
+    calm = _cli("train", str(_toy_config(tmp_path, iterations=4)), "--out", "calm", cwd=tmp_path)
+    assert calm.returncode == 0, calm.stderr
+    assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(calm.stdout)["theta_sha256"]
+    assert publish.main(["--bank-run", str(tmp_path / "nothing"), str(tmp_path / "bank" / "x")]) == 2

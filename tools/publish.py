@@ -11,6 +11,9 @@ sweep finished, and the queue's `prefill` puts those cells back, so the next ses
 The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
 an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
 against it).
+`python -m tools.publish --bank-run RUN_DIR cluster/background/banked/NAME`: a training cut short (a Humanoid
+seed takes longer than a session): its files and its newest checkpoint only, so the next session's
+`ars-dist train --resume` on the copy continues it to the same θ.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from pathlib import Path
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_run import cells_summary
 from ars_dist.experiments.sweep_tables import rebuild_tables
+from ars_dist.store import checkpoints
 
 CELL_FILES = ("run/config.yaml", "run/policy.npz", "run/policy_best.npz", "run/inputs.json", "result.json")
 
@@ -93,6 +97,29 @@ def bank(sweep_dir: Path, dest: Path) -> list[str]:
     return banked
 
 
+def bank_run(run_dir: Path, dest: Path) -> str:
+    """Copy a training's folder to `dest` with only its newest checkpoint (what `--resume` reads), replacing
+    an earlier bank of it in one step. The checkpoint banked."""
+    try:
+        newest = checkpoints.latest(run_dir)
+    except checkpoints.CheckpointError as exc:  # not a run folder, or cut before its first checkpoint
+        raise FileNotFoundError(f"nothing to bank: {exc}") from exc
+    if newest.path is None:
+        raise FileNotFoundError(f"nothing to bank: {run_dir}'s newest checkpoint has no folder")
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", dir=dest.parent))
+    try:
+        for source in run_dir.iterdir():
+            if source.is_file() and not source.name.startswith("."):  # no lock, no half-written temp file
+                shutil.copy2(source, staging / source.name)
+        shutil.copytree(newest.path, staging / newest.path.relative_to(run_dir))
+        _swap_in(staging, dest)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return newest.path.name
+
+
 def _swap_in(staging: Path, dest: Path) -> None:
     """Put the finished copy in place of `dest`: one atomic exchange where the kernel offers it, so a
     crash leaves either the old or the new folder at `dest`, never neither."""
@@ -148,16 +175,18 @@ def retable(folders: list[Path]) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     args = list(argv if argv is not None else sys.argv[1:])
-    banking, retabling = args[:1] == ["--bank"], args[:1] == ["--retable"]
-    args = args[1:] if banking or retabling else args
+    banking, retabling, run = args[:1] == ["--bank"], args[:1] == ["--retable"], args[:1] == ["--bank-run"]
+    args = args[1:] if banking or retabling or run else args
     if retabling:
         return retable([Path(a) for a in args])
     if len(args) != 2:
-        print("usage: python -m tools.publish [--bank] SWEEP_DIR results/NAME | --retable results/NAME…",
-              file=sys.stderr)
+        print("usage: python -m tools.publish [--bank] SWEEP_DIR results/NAME | --bank-run RUN_DIR DEST | "
+              "--retable results/NAME…", file=sys.stderr)
         return 2
     try:
-        if banking:
+        if run:
+            print(f"banked {args[0]} at {bank_run(Path(args[0]), Path(args[1]))} in {args[1]}")
+        elif banking:
             print(f"banked {', '.join(bank(Path(args[0]), Path(args[1]))) or 'no new cell'} in {args[1]}")
         else:
             publish(Path(args[0]), Path(args[1]))

@@ -19,7 +19,10 @@
 # A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
 # main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and the finished
 # peers runs (cp -p RUNS/peers/TASK/IMPL/seed=N.json cluster/background/banked/peers/TASK/IMPL/), and commit; the
-# next run prefills them.
+# next run prefills them. A Humanoid run cut short (hours per seed): bank its folder with its newest
+# checkpoint only, and its CPU log (a few hundred KB), and the next run resumes it to the same θ:
+#   python -m tools.publish --bank-run RUNS/humanoid/seed=N cluster/background/banked/humanoid/seed=N \
+#     && cp -p RUNS/humanoid/seed=N.cpu.jsonl cluster/background/banked/humanoid/
 set -u
 clone=${1:?clone} runs=${2:?runs folder} log=${3:?logs folder}
 cd "$clone" && . .venv/bin/activate
@@ -47,7 +50,11 @@ for task in swimmer halfcheetah; do  # each run stops at Mania et al.'s threshol
   step "peers-$task" python -m tools.peers --task $task --seeds 0:4 --stop-at threshold --out "$runs/peers/$task"
 done
 humanoid() {  # seed: to 6000 (eval.stop_at) under tools/cpu_record, resumed from its checkpoint after a cut
-  local s=$1 out=$runs/humanoid/seed=$1
+  local s=$1 out=$runs/humanoid/seed=$1 banked=cluster/background/banked/humanoid
+  # a run cut with an earlier session's machine, banked in git (below): resumed from its last checkpoint
+  if [ ! -d "$out" ] && [ -d "$banked/seed=$s" ]; then
+    mkdir -p "$runs/humanoid" && cp -rp "$banked/seed=$s" "$out" && cp -p "$banked/seed=$s.cpu.jsonl" "$runs/humanoid/"
+  fi
   # cut before its first checkpoint: nothing to resume, set aside (its CPU stays in the log, not counted)
   compgen -G "$out/checkpoints/ckpt-*" > /dev/null || { [ -d "$out" ] && mv "$out" "$out.cut-$(date +%s)"; }
   if [ -d "$out" ]; then set -- ars-dist train --resume "$out"
