@@ -514,7 +514,7 @@ def test_the_results_index_names_every_folder_and_only_files_that_exist() -> Non
 
 # Sweeps published before cells kept their policy: being retrained from the issue-32 queue (the README says
 # so beside each). A folder leaves this list when its policies land; the test then holds it like the others.
-POLICIES_AWAITING_RETRAINING = {"results/directions", "results/directions_linear"}
+POLICIES_AWAITING_RETRAINING = {"results/directions_linear"}
 FIXED_CONTROLLERS = {"idm", "glosa", "sumo_idm"}
 
 
