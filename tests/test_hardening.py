@@ -466,7 +466,8 @@ def test_a_sigkilled_drivers_ray_processes_are_gone_within_seconds(tmp_path: Pat
     assert [p for p, t in ours.items() if orphan_reaper.start_ticks(p) == t] == []
 
 
-def test_a_banked_run_resumes_to_the_theta_of_an_uncut_one(tmp_path: Path) -> None:
+def test_a_banked_run_resumes_to_the_theta_of_an_uncut_one(tmp_path: Path,
+                                                           capsys: pytest.CaptureFixture[str]) -> None:
     """A training longer than a session is banked (`tools.publish --bank-run`: its files and newest
     checkpoint only) and resumed from the bank on another machine: the same θ as the run never cut."""
     from tools import publish
@@ -483,4 +484,8 @@ def test_a_banked_run_resumes_to_the_theta_of_an_uncut_one(tmp_path: Path) -> No
     calm = _cli("train", str(_toy_config(tmp_path, iterations=4)), "--out", "calm", cwd=tmp_path)
     assert calm.returncode == 0, calm.stderr
     assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(calm.stdout)["theta_sha256"]
+    capsys.readouterr()
     assert publish.main(["--bank-run", str(tmp_path / "nothing"), str(tmp_path / "bank" / "x")]) == 2
+    err = capsys.readouterr().err.splitlines()  # one line naming the folder, nothing written
+    assert err == [f"error: nothing to bank: {tmp_path / 'nothing'} has no checkpoints to resume from"]
+    assert sorted(p.name for p in (tmp_path / "bank").iterdir()) == ["seed=0"]
