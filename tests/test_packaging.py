@@ -53,3 +53,23 @@ def test_the_cluster_install_line_gives_a_tree_where_every_module_imports(tmp_pa
                          timeout=300, cwd=tmp_path, env={"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"})
     assert out.returncode == 0, out.stderr
     assert int(out.stdout.split()[-1]) >= 60  # every module of both packages (60 today)
+
+
+def _job_upload(root: Path) -> list[Path]:
+    """The files `ray job submit --working-dir root` would upload, found by Ray's own walk (.gitignore and
+    .rayignore both applied)."""
+    from ray._private.runtime_env.packaging import _dir_travel
+
+    files: list[Path] = []
+    _dir_travel(root, [], lambda p: files.append(p) if p.is_file() else None, include_gitignore=True)
+    return files
+
+
+def test_a_job_working_dir_upload_stays_far_below_the_job_apis_limit() -> None:
+    # The job API refuses a request body over 100 MiB (HTTP 413); results/ alone passed that in stop 50.
+    files = _job_upload(REPO)
+    size = sum(p.stat().st_size for p in files)
+    names = {p.relative_to(REPO).parts[0] for p in files}
+    assert size < 30 * 2**20, f"{size / 2**20:.1f} MiB would be uploaded"
+    assert {"ars_dist", "workers", "configs", "pyproject.toml"} <= names
+    assert not names & {"results", ".git", ".venv", "runs"}
