@@ -401,9 +401,9 @@ def test_table3_at_6_to_1_is_table2s_episodic_training_retrained_bit_for_bit() -
 
 
 def test_k_ablations_baselines_are_the_same_episodes_at_both_commits_its_cells_ran_at() -> None:
-    """results/directions_linear mixes cells of cc2d256 and ab3b9c3; the README says IDM and GLOSA agree bit for bit
-    (the newer cells add fuel and CO2 fields, which an electric fleet leaves at 0)."""
-    added = {"fuel_per_vehicle_g", "co2_per_vehicle_g", "fuel_g", "co2_g", "powertrain"}
+    """results/directions_linear mixes cells of 1537cf8 and ab3b9c3; the README says IDM and GLOSA agree bit for bit
+    (the newer cells add the time standing, per vehicle and per episode)."""
+    added = {"stopped_per_vehicle_s", "stopped_s"}
 
     def without_added(o: object) -> object:
         if isinstance(o, dict):
@@ -411,7 +411,7 @@ def test_k_ablations_baselines_are_the_same_episodes_at_both_commits_its_cells_r
         return [without_added(v) for v in o] if isinstance(o, list) else o
 
     cells = json.loads((REPO / "results/directions_linear/results.json").read_text())["cells"]
-    assert {c["provenance"]["commit"][:7] for c in cells} == {"cc2d256", "ab3b9c3"}
+    assert {c["provenance"]["commit"][:7] for c in cells} == {"1537cf8", "ab3b9c3"}
     for controller in ("idm", "glosa"):
         episodes = [without_added(c["controllers"][controller]["episodes"]) for c in cells]
         assert all(e == episodes[0] for e in episodes), controller
@@ -512,9 +512,6 @@ def test_the_results_index_names_every_folder_and_only_files_that_exist() -> Non
             assert any(h.startswith(section) for h in headings), f"no section '{section}' in the README or docs/"
 
 
-# Sweeps published before cells kept their policy: being retrained from the issue-32 queue (the README says
-# so beside each). A folder leaves this list when its policies land; the test then holds it like the others.
-POLICIES_AWAITING_RETRAINING = {"results/directions_linear"}
 FIXED_CONTROLLERS = {"idm", "glosa", "sumo_idm"}
 
 
@@ -557,11 +554,8 @@ def missing_policies(root: Path) -> dict[str, list[str]]:
 
 
 def test_every_results_folder_holds_the_policies_it_evaluated() -> None:
-    missing = missing_policies(REPO)
-    unexpected = {k: v for k, v in missing.items() if k not in POLICIES_AWAITING_RETRAINING}
-    assert not unexpected, unexpected
-    landed = POLICIES_AWAITING_RETRAINING - set(missing)
-    assert not landed, f"{sorted(landed)} now hold their policies: take them off POLICIES_AWAITING_RETRAINING"
+    # every folder, no exception: the last ones published without their policies were retrained (issue 32)
+    assert missing_policies(REPO) == {}
 
 
 def _network_cells() -> list[Path]:

@@ -15,6 +15,7 @@ scenario:
     hdvs: 3
     headway: 2.0
     depart_speed: 0.0
+    pattern: null
   step_length: 0.1
   signal:
     green: 30.0
@@ -32,6 +33,19 @@ scenario:
     length: 5.0
     battery_capacity_wh: 35000.0
     battery_initial_charge: 0.5
+    powertrain: electric
+    emission_class: HBEFA4/PC_petrol_Euro-6ab
+    fuel_heating_value_mj_per_kg: null
+    grid_co2_g_per_kwh: 0.0
+  corridor: null
+  network: null
+  route: null
+  origin: null
+  destination: null
+  additional_files: []
+  route_files: []
+  background: []
+  contexts: null
 mdp:
   reward: episodic
   weights:
@@ -48,17 +62,20 @@ mdp:
   incomplete_delay_penalty: 300.0
   energy_after_line: 0.0
   base_controller: none
+  energy_unit: wh
 ars:
   iterations: 50
   directions: 16
   top_directions: 8
   step_size: 0.05
   noise: 0.2
+  reward_shift: 0.0
 workers:
   count: 2
   backend: libsumo
   gui: false
   env: default
+  env_kwargs: {}
   task_timeout: 300.0
   max_task_attempts: 3
   prewarmed_states: 0
