@@ -68,6 +68,14 @@ def test_a_run_stops_at_the_evaluation_that_reaches_stop_at(tmp_path: Path, caps
     # the same folder with another stop: refused by name, nothing rerun
     assert peers.main([*args[:4], "--stop-at=-2000", *args[5:]]) == 2
     assert "engine/seed=0.json: ran another task or budget" in capsys.readouterr().err
+    # a run recorded from another clone (its config at another path) is the same task: kept, nothing rerun
+    done = tmp_path / "out" / "engine" / "seed=0.json"
+    doc = json.loads(done.read_text())
+    doc["task"]["config"] = "/elsewhere/clone/configs/pendulum.yaml"
+    done.write_text(json.dumps(doc))
+    before = {impl: (tmp_path / "out" / impl / "seed=0.json").read_bytes() for impl in peers.IMPLEMENTATIONS}
+    assert peers.main(args) == 0
+    assert before == {impl: (tmp_path / "out" / impl / "seed=0.json").read_bytes() for impl in peers.IMPLEMENTATIONS}
 
 
 def test_bad_arguments_are_one_line_and_exit_2(capsys: pytest.CaptureFixture[str]) -> None:

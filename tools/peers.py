@@ -66,9 +66,17 @@ class Task:
         config = load(path)
         a = config.ars
         env_id = config.workers.env.removeprefix("gymnasium:")
-        return cls(str(path), env_id, a.directions, a.top_directions, a.step_size, a.noise, a.reward_shift,
+        # named from the repository when inside it, so a run from another clone records the same task
+        name = str(path.relative_to(REPO)) if path.is_relative_to(REPO) else str(path)
+        return cls(name, env_id, a.directions, a.top_directions, a.step_size, a.noise, a.reward_shift,
                    iterations or a.iterations, config.eval.every, config.eval.episodes, config.eval.seeds_from,
                    config.seeds.test[0])
+
+    def same_budget(self, recorded: dict[str, Any]) -> bool:
+        """A recorded run's task is this one: every setting and budget equal, wherever its config file was
+        (a clone at another path, or a run recorded with the file's absolute path)."""
+        mine = {k: v for k, v in asdict(self).items() if k != "config"}
+        return mine == {k: v for k, v in recorded.items() if k != "config"}
 
     def reached(self, eval_return: float) -> bool:
         return self.stop_at is not None and eval_return >= self.stop_at
@@ -129,7 +137,7 @@ def run_engine(task: Task, seed: int) -> dict[str, Any]:
         run = Path(tmp) / "run"
         stop = [] if task.stop_at is None else ["--set", f"eval.stop_at={task.stop_at!r}"]
         # this interpreter's ars_dist, not whatever `ars-dist` is on PATH (none, outside an activated venv)
-        cmd = [sys.executable, "-m", "ars_dist.cli", "train", task.config, "--set", f"seed={seed}",
+        cmd = [sys.executable, "-m", "ars_dist.cli", "train", str(REPO / task.config), "--set", f"seed={seed}",
                "--set", f"ars.iterations={task.iterations}", "--set", "logging.mcap=none", *stop, "--out", str(run)]
         subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
         curve, episodes, steps, wall = [], 0, 0, 0.0
@@ -368,7 +376,7 @@ def main(argv: list[str] | None = None) -> int:
         for impl in args.impl:
             path = args.out / impl / f"seed={seed}.json"
             if path.exists():  # resumable: a finished run is kept, if it ran this task on this budget
-                if json.loads(path.read_text()).get("task") != asdict(task):
+                if not task.same_budget(json.loads(path.read_text()).get("task") or {}):
                     print(f"{path}: ran another task or budget (its 'task' differs); use another --out",
                           file=sys.stderr)
                     return 2
