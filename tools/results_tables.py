@@ -547,9 +547,11 @@ def implementations_table(engine_dir: Path, *others: Path) -> str:
         cells = _load(folder / "results.json")["cells"]
         config = yaml.safe_load((folder / "cells" / cells[0]["cell"] / "config.yaml").read_text())
         raw = not (config.get("workers") or {}).get("clip_actions", True)
+        v1 = not (config.get("ars") or {}).get("normalize", True)
         env_id = config["workers"]["env"].removeprefix("gymnasium:")
         threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
-        name = ("this engine, raw actions (`workers.clip_actions: false`)" if raw else "this engine (`ars-dist sweep`)")
+        name = ("this engine, V1-t (`ars.normalize: false`)" if v1 else
+                "this engine, raw actions (`workers.clip_actions: false`)" if raw else "this engine (`ars-dist sweep`)")
         return name, env_id, [episodes_to_threshold(c["learning_curve"], threshold) for c in cells], \
             [c["controllers"]["ars"]["return"] for c in cells]
 
