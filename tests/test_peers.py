@@ -92,3 +92,15 @@ def test_bad_arguments_are_one_line_and_exit_2(capsys: pytest.CaptureFixture[str
             peers.main(argv)
         assert stop.value.code == 2
         assert message in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_sb3_async_is_reproducible_from_its_seed(tmp_path: Path) -> None:
+    # AsyncEval's processes make their own envs: unseeded, two runs of one training seed learned differently
+    pytest.importorskip("sb3_contrib")
+    config = tmp_path / "pendulum.yaml"
+    config.write_text(PENDULUM)
+    task = peers.Task.from_config(config)
+    first, second = (peers.run_sb3(task, 0, processes=2) for _ in range(2))
+    assert [p["eval_return"] for p in first["curve"]] == [p["eval_return"] for p in second["curve"]]
+    assert first["test_return"] == second["test_return"]

@@ -195,6 +195,8 @@ def run_sb3(task: Task, seed: int, processes: int) -> dict[str, Any]:
                     raise Reached
 
     async_eval = AsyncEval([make_normalised] * processes, model.policy) if processes > 1 else None
+    if async_eval is not None:  # ARS(seed=…) seeds only its own env: unseeded, each process resets at random
+        async_eval.seed(seed)
     horizon = gymnasium.spec(task.env_id).max_episode_steps or 1000
     clock = TrainClock()  # from here: the processes' start is in process_wall_s, not in the training wall
     try:
