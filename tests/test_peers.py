@@ -44,6 +44,7 @@ def test_every_implementation_trains_on_the_same_budget(tmp_path: Path) -> None:
     rows = results_tables.peers_table(tmp_path / "out").splitlines()
     assert [r.split(" | ")[0] for r in rows[2:]] == [f"| {i}" for i in peers.IMPLEMENTATIONS]
     assert all(" | 1 | " in r and "– (no threshold)" in r for r in rows[2:])
+    assert rows[2].split(" | ")[3] == "1.00"  # the engine against itself
 
 
 @pytest.mark.slow
@@ -104,3 +105,21 @@ def test_sb3_async_is_reproducible_from_its_seed(tmp_path: Path) -> None:
     first, second = (peers.run_sb3(task, 0, processes=2) for _ in range(2))
     assert [p["eval_return"] for p in first["curve"]] == [p["eval_return"] for p in second["curve"]]
     assert first["test_return"] == second["test_return"]
+
+
+def test_the_speed_ratio_pairs_each_run_with_the_engines_run_of_its_seed(tmp_path: Path) -> None:
+    # seed 0 ran on a machine 3 times faster than seed 1's: each seed's ratio is its own session's
+    def write(impl: str, seed: int, steps: int, wall: float) -> None:
+        (tmp_path / impl).mkdir(exist_ok=True)
+        doc = {"implementation": impl, "seed": seed, "task": {"env_id": "Pendulum-v1"}, "curve": [],
+               "test_return": -1000.0, "env_steps": steps, "episodes": 10, "train_wall_s": wall,
+               "peak_pss_mb": 100.0, "process_wall_s": wall + 1}
+        (tmp_path / impl / f"seed={seed}.json").write_text(json.dumps(doc))
+
+    write("engine", 0, 30000, 1.0)
+    write("engine", 1, 10000, 1.0)
+    write("sb3", 0, 6000, 1.0)
+    write("sb3", 1, 2000, 1.0)
+    write("sb3", 2, 2000, 1.0)  # no engine run of seed 2: left out of the ratio, not of the speed
+    rows = results_tables.peers_table(tmp_path).splitlines()
+    assert [r.split(" | ")[1:4] for r in rows[2:]] == [["2", "20000", "1.00"], ["3", "2000", "0.20"]]

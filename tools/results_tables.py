@@ -600,17 +600,27 @@ def peers_table(folder: Path) -> str:
     """tools/peers on one task: per implementation (a folder of seed=N.json), the training env steps per
     second, how many seeds reach Mania et al.'s threshold and the episodes and training wall-clock to it
     (medians over the seeds reaching it), the final test return over seeds, the peak memory of the whole
-    process tree and the process's whole wall time (start-up and evaluations included)."""
+    process tree and the process's whole wall time (start-up and evaluations included). The speed is also given
+    as a ratio to the engine's run of the same training seed (median over seeds): tools/peers runs a seed's
+    implementations one after another, so each ratio is measured in one session on one machine, even when the
+    seeds of a table ran in sessions whose machines differ in speed."""
     from tools.peers import IMPLEMENTATIONS
 
     impls = [folder / i for i in IMPLEMENTATIONS if any((folder / i).glob("seed=*.json"))]
     if not impls:
         raise ValueError(f"{folder}: no IMPL/seed=N.json")
-    lines = ["| implementation | seeds | env steps/s (training) | seeds reaching the threshold (95 % CI) | episodes to "
-             "it (median) | training wall to it (s, median) | final return (test seeds), mean ± 95 % CI | peak "
-             "memory (MB, PSS) | whole run (s) |", "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
+
+    def speed(run: dict[str, Any]) -> float:
+        return float(run["env_steps"] / run["train_wall_s"])
+
+    engine = {r["seed"]: speed(r) for r in map(_load, sorted((folder / "engine").glob("seed=*.json")))}
+    lines = ["| implementation | seeds | env steps/s (training) | ÷ the engine's, same seed (median) | seeds reaching "
+             "the threshold (95 % CI) | episodes to it (median) | training wall to it (s, median) | final return "
+             "(test seeds), mean ± 95 % CI | peak memory (MB, PSS) | whole run (s) |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for impl in impls:
         runs = [_load(path) for path in sorted(impl.glob("seed=*.json"))]
+        ratios = [speed(r) / engine[r["seed"]] for r in runs if r["seed"] in engine]
         threshold = MANIA_TABLE1.get(runs[0]["task"]["env_id"].split("-")[0], (None, None))[0]
         hits = [next((p for p in r["curve"] if p["eval_return"] >= threshold), None) if threshold else None
                 for r in runs]
@@ -622,8 +632,7 @@ def peers_table(folder: Path) -> str:
             return "–" if not values else f"{float(np.median(values)):.{digits}f}"
 
         lines.append(
-            f"| {impl.name} | {len(runs)} | {median([r['env_steps'] / r['train_wall_s'] for r in runs])} | "
-            f"{share} | {median([h['episodes'] for h in reached])} | "
+            f"| {impl.name} | {len(runs)} | {median([speed(r) for r in runs])} | {median(ratios, 2)} | {share} | {median([h['episodes'] for h in reached])} | "
             f"{median([h['train_wall_s'] for h in reached])} | "
             f"{_pm(evaluation.spread([r['test_return'] for r in runs]), 0)} | "
             f"{median([r['peak_pss_mb'] for r in runs])} | {median([r['process_wall_s'] for r in runs])} |")

@@ -19,8 +19,9 @@
 # A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
 # main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and the finished
 # peers runs (cp -p RUNS/peers/TASK/IMPL/seed=N.json cluster/background/banked/peers/TASK/IMPL/), and commit; the
-# next run prefills them. Peers runs are a speed comparison: bank them only if the next session's machine runs
-# as fast (sessions have differed about 3x per step; rerun the engine's seed 0, bit-reproducible, to compare).
+# next run prefills them. Peers runs are a speed comparison and sessions' machines have differed up to 3x per
+# step: bank only a whole seed (all four implementations, which tools/peers runs one after another), so each
+# run's speed ratio to the engine's run of its seed (the peers table's ÷ column) is measured on one machine.
 # A Humanoid run cut short (hours per seed): bank its folder with its newest checkpoint only, and its CPU log
 # (a few hundred KB), and the next run resumes it to the same θ:
 #   python -m tools.publish --bank-run RUNS/humanoid/seed=N cluster/background/banked/humanoid/seed=N \
