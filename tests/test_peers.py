@@ -65,10 +65,14 @@ def test_a_run_stops_at_the_evaluation_that_reaches_stop_at(tmp_path: Path, caps
         assert [(p["iteration"], p["episodes"], p["env_steps"]) for p in doc["curve"]] == [(2, 8, 1600)], impl
         assert (doc["env_steps"], doc["episodes"], doc["task"]["stop_at"]) == (1600, 8, -1e5), impl
         assert doc["train_wall_s"] == doc["curve"][0]["train_wall_s"], impl
+    assert doc["settings"] == {"center_learning_rate": 0.02}  # EvoTorch at the config's α, recorded
     capsys.readouterr()
     # the same folder with another stop: refused by name, nothing rerun
     assert peers.main([*args[:4], "--stop-at=-2000", *args[5:]]) == 2
     assert "engine/seed=0.json: ran another task or budget" in capsys.readouterr().err
+    # or EvoTorch at another learning rate: its run is refused by name (the engine's is kept)
+    assert peers.main([*args, "--evotorch-lr", "0.5"]) == 2
+    assert "evotorch/seed=0.json: ran with other settings" in capsys.readouterr().err
     # a run recorded from another clone (its config at another path) is the same task: kept, nothing rerun
     done = tmp_path / "out" / "engine" / "seed=0.json"
     doc = json.loads(done.read_text())
@@ -88,7 +92,9 @@ def test_bad_arguments_are_one_line_and_exit_2(capsys: pytest.CaptureFixture[str
                           (["--task", "swimmer", "--seeds", "0:0", "--stop-at", "high", "--out", "x"],
                            "--stop-at high: expected 'threshold' or a return, e.g. 325"),
                           (["--task", "swimmer", "--seeds", "0:0", "--stop-at", "nan", "--out", "x"],
-                           "--stop-at nan: expected 'threshold' or a return, e.g. 325")):
+                           "--stop-at nan: expected 'threshold' or a return, e.g. 325"),
+                          (["--task", "swimmer", "--seeds", "0:0", "--evotorch-lr", "0", "--out", "x"],
+                           "--evotorch-lr must be a positive number, got 0.0")):
         with pytest.raises(SystemExit) as stop:
             peers.main(argv)
         assert stop.value.code == 2

@@ -1,15 +1,19 @@
 """Side by side on one machine: this engine against the ARS a Gymnasium user would otherwise pick (issue 35).
 
     python -m tools.peers --task swimmer --seeds 0:4 --out results/peers/swimmer \
-        [--impl engine,sb3,sb3-async,evotorch] [--iterations N] [--stop-at threshold|RETURN]
+        [--impl engine,sb3,sb3-async,evotorch] [--iterations N] [--stop-at threshold|RETURN] [--evotorch-lr LR]
 
 Every implementation trains a linear policy on the task of `configs/mujoco/<task>.yaml` with that file's
 settings (N directions, b, α, ν, shift, the iteration budget): this engine (`ars-dist train` on 2 Ray
 workers); sb3-contrib's ARS, in one process (`sb3`) and with `AsyncEval` on 2 processes (`sb3-async`),
 observations normalised by `VecNormalize` (no reward normalisation, rl-zoo's setting); EvoTorch's PGPE
 on 2 Ray actors (`evotorch`), its closest ARS-like setting: symmetric pairs, population 2N, a fixed
-ν (stdev learning rate 0), plain SGD at α on centred ranks (EvoTorch has no top-b nor σ_R scaling), with
-its own observation normalisation. Each run is a child process; the parent samples the PSS of its whole
+ν (stdev learning rate 0), plain SGD on centred ranks (EvoTorch has no top-b nor σ_R scaling), with
+its own observation normalisation. Its centre learning rate is α unless `--evotorch-lr` says otherwise:
+α read literally is not ARS's step: PGPE's gradient, Σ (u⁺ − u⁻)/2 · ν δ / N over rank utilities u in
+[−0.5, 0.5], is in θ's units and carries the factor ν, which ARS's step α Σ (r⁺ − r⁻) δ / (b σ_R) does not,
+so at the same α EvoTorch moves ν times as far or less (ν is 0.03 on HalfCheetah, 0.01 on Swimmer). Each
+run records the rate it used. Each run is a child process; the parent samples the PSS of its whole
 process tree (Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the
 current policy runs on the config's validation seeds, and the final one on its test seeds; the training
 wall-clock leaves these evaluations out. With `--stop-at`, a run ends at the first evaluation whose return
@@ -217,8 +221,9 @@ def run_sb3(task: Task, seed: int, processes: int) -> dict[str, Any]:
 
 
 # ---------------------------------------------------------------------------------------------- EvoTorch
-def run_evotorch(task: Task, seed: int, actors: int) -> dict[str, Any]:
-    """EvoTorch's PGPE in its closest ARS-like setting on `actors` Ray actors."""
+def run_evotorch(task: Task, seed: int, actors: int, center_lr: float) -> dict[str, Any]:
+    """EvoTorch's PGPE in its closest ARS-like setting on `actors` Ray actors, its centre moved by SGD at
+    `center_lr`."""
     import ray
     import torch
     from evotorch.algorithms import PGPE
@@ -234,7 +239,7 @@ def run_evotorch(task: Task, seed: int, actors: int) -> dict[str, Any]:
     problem = GymNE(env=task.env_id, network="Linear(obs_length, act_length, bias=False)",
                     observation_normalization=True, num_episodes=1, decrease_rewards_by=task.shift or None,
                     initial_bounds=(0.0, 0.0), num_actors=actors if actors > 1 else None)
-    searcher = PGPE(problem, popsize=2 * task.directions, center_learning_rate=task.step_size,
+    searcher = PGPE(problem, popsize=2 * task.directions, center_learning_rate=center_lr,
                     stdev_learning_rate=0.0, stdev_init=task.noise, optimizer="sgd", ranking_method="centered",
                     symmetric=True, center_init=0.0, stdev_max_change=None)
     clock, curve, steps = TrainClock(), [], 0
@@ -265,12 +270,17 @@ def run_evotorch(task: Task, seed: int, actors: int) -> dict[str, Any]:
     return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": episodes, "train_wall_s": wall}
 
 
-def run(impl: str, task: Task, seed: int) -> dict[str, Any]:
+def settings(impl: str, task: Task, evotorch_lr: float | None) -> dict[str, float]:
+    """What a run of `impl` was given beyond the task (recorded in its file; a rerun must match it)."""
+    return {"center_learning_rate": task.step_size if evotorch_lr is None else evotorch_lr} if impl == "evotorch" else {}
+
+
+def run(impl: str, task: Task, seed: int, given: dict[str, float]) -> dict[str, Any]:
     if impl == "engine":
         return run_engine(task, seed)
     if impl in ("sb3", "sb3-async"):
         return run_sb3(task, seed, 2 if impl == "sb3-async" else 1)
-    return run_evotorch(task, seed, 2)
+    return run_evotorch(task, seed, 2, given["center_learning_rate"])
 
 
 # ---------------------------------------------------------------------------------------------- memory
@@ -327,6 +337,7 @@ def parse(argv: list[str]) -> argparse.Namespace:
     p.add_argument("--iterations", type=int, help="override the config's ARS iterations (a shorter budget)")
     p.add_argument("--stop-at", help="end a run at the first evaluation with at least this return "
                    "('threshold': Mania et al.'s for the task)")
+    p.add_argument("--evotorch-lr", type=float, help="EvoTorch's centre learning rate (default: the config's α)")
     p.add_argument("--out", type=Path, required=True, help="folder: IMPL/seed=N.json per run")
     p.add_argument("--one", help=argparse.SUPPRESS)  # IMPL:SEED:FILE, a supervised child's own run
     args = p.parse_args(argv)
@@ -338,6 +349,8 @@ def parse(argv: list[str]) -> argparse.Namespace:
     args.config = named if named.is_file() else Path(args.task)
     if not args.config.is_file():
         p.error(f"--task {args.task}: neither configs/mujoco/{args.task}.yaml nor a config file")
+    if args.evotorch_lr is not None and not (math.isfinite(args.evotorch_lr) and args.evotorch_lr > 0):
+        p.error(f"--evotorch-lr must be a positive number, got {args.evotorch_lr}")
     if args.iterations is not None and args.iterations < 1:
         p.error(f"--iterations must be ≥ 1, got {args.iterations}")
     if args.stop_at is not None and args.stop_at != "threshold":
@@ -367,7 +380,7 @@ def main(argv: list[str] | None = None) -> int:
         task = replace(task, stop_at=args.stop_at)
     if args.one:  # the child: one run, its result to the file the parent named
         impl, seed, path = args.one.split(":", 2)
-        Path(path).write_text(json.dumps(run(impl, task, int(seed))))
+        Path(path).write_text(json.dumps(run(impl, task, int(seed), settings(impl, task, args.evotorch_lr))))
         return 0
     from ars_dist.store import provenance
     from ars_dist.store.run_files import atomic_write_bytes, json_text
@@ -377,10 +390,17 @@ def main(argv: list[str] | None = None) -> int:
     for seed in args.seeds:
         for impl in args.impl:
             path = args.out / impl / f"seed={seed}.json"
+            given = settings(impl, task, args.evotorch_lr)
             if path.exists():  # resumable: a finished run is kept, if it ran this task on this budget
-                if not task.same_budget(json.loads(path.read_text()).get("task") or {}):
+                recorded = json.loads(path.read_text())
+                if not task.same_budget(recorded.get("task") or {}):
                     print(f"{path}: ran another task or budget (its 'task' differs); use another --out",
                           file=sys.stderr)
+                    return 2
+                # runs from before settings were recorded ran EvoTorch at α
+                if recorded.get("settings", settings(impl, task, None)) != given:
+                    print(f"{path}: ran with other settings ({recorded.get('settings')}, not {given}); "
+                          "use another --out", file=sys.stderr)
                     return 2
                 continue
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -394,7 +414,7 @@ def main(argv: list[str] | None = None) -> int:
             result = json.loads(child.read_text())
             child.unlink()
             wall = time.perf_counter() - t0
-            doc = {"implementation": impl, "task": asdict(task), "seed": seed, **result,
+            doc = {"implementation": impl, "task": asdict(task), "settings": given, "seed": seed, **result,
                    "peak_pss_mb": round(peak, 1), "process_wall_s": round(wall, 1),
                    "provenance": provenance.collect(command, wall, {})}
             atomic_write_bytes(path, json_text(doc).encode())
