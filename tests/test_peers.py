@@ -129,3 +129,17 @@ def test_the_speed_ratio_pairs_each_run_with_the_engines_run_of_its_seed(tmp_pat
     write("sb3", 2, 2000, 1.0)  # no engine run of seed 2: left out of the ratio, not of the speed
     rows = results_tables.peers_table(tmp_path).splitlines()
     assert [r.split(" | ")[1:4] for r in rows[2:]] == [["2", "20000", "1.00"], ["3", "2000", "0.20"]]
+
+
+def test_the_tuning_table_lists_each_candidate_by_its_setting(tmp_path: Path) -> None:
+    for lr, returns in ((2.0, [1000.0, 3500.0, 3000.0]), (0.5, [-5.0, 10.0, 20.0])):
+        folder = tmp_path / f"lr={lr}" / "evotorch"
+        folder.mkdir(parents=True)
+        curve = [{"iteration": 10 * (i + 1), "episodes": 640 * (i + 1), "eval_return": r} for i, r in enumerate(returns)]
+        doc = {"implementation": "evotorch", "seed": 100, "task": {"env_id": "HalfCheetah-v5"},
+               "settings": {"center_learning_rate": lr}, "curve": curve, "episodes": 1920}
+        (folder / "seed=100.json").write_text(json.dumps(doc))
+    rows = results_tables.peers_tuning_table(tmp_path).splitlines()[2:]
+    # by rate; HalfCheetah's threshold 3430 first reached at the second evaluation of the faster rate
+    assert rows == ["| evotorch | center_learning_rate 0.5 | 100 | 1920 | 20 | 20 | – |",
+                    "| evotorch | center_learning_rate 2 | 100 | 1920 | 3000 | 3500 | 1280 |"]

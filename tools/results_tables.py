@@ -639,6 +639,26 @@ def peers_table(folder: Path) -> str:
     return "\n".join(lines)
 
 
+def peers_tuning_table(folder: Path) -> str:
+    """A tuning of one peer on the validation seeds: `folder/SETTING/IMPL/seed=N.json` per candidate (tools/peers
+    runs), each with the settings it was given, its budget, and its validation returns (the last evaluation, the
+    best, and the episodes to the first reaching Mania et al.'s threshold)."""
+    runs = sorted((_load(path) for path in folder.glob("*/*/seed=*.json")),
+                  key=lambda r: sorted(r.get("settings", {}).items()))
+    if not runs:
+        raise ValueError(f"{folder}: no SETTING/IMPL/seed=N.json")
+    lines = ["| implementation | settings | training seed | episodes | validation return, last | validation return, "
+             "best | episodes to the threshold |", "|---|---|---:|---:|---:|---:|---:|"]
+    for r in runs:
+        threshold = MANIA_TABLE1.get(r["task"]["env_id"].split("-")[0], (None, None))[0]
+        returns = [p["eval_return"] for p in r["curve"]]
+        hit = next((p["episodes"] for p in r["curve"] if threshold and p["eval_return"] >= threshold), None)
+        given = ", ".join(f"{k} {v:g}" for k, v in sorted(r.get("settings", {}).items())) or "–"
+        lines.append(f"| {r['implementation']} | {given} | {r['seed']} | {r['episodes']} | {returns[-1]:.0f} | "
+                     f"{max(returns):.0f} | {'–' if hit is None else hit} |")
+    return "\n".join(lines)
+
+
 def signal_prediction_table(*docs: Path) -> str:
     """ars_workers.route.signal_prediction documents (one per demand): per signal, how far the predicted time to
     the next green was from when it came, over every not-green step of every link, and how often the green
@@ -1036,7 +1056,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "idm_calibration": idm_calibration, "versus": versus, "sweep": sweep_table, "mania": mania_table,
          "bench_env": bench_env_table, "drl_weights": drl_weights_table,
          "drl_beside": drl_beside_table,
-         "implementations": implementations_table, "peers": peers_table,
+         "implementations": implementations_table, "peers": peers_table, "peers_tuning": peers_tuning_table,
          "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table,
          "windows": windows_table}
 
