@@ -143,3 +143,21 @@ def test_the_tuning_table_lists_each_candidate_by_its_setting(tmp_path: Path) ->
     # by rate; HalfCheetah's threshold 3430 first reached at the second evaluation of the faster rate
     assert rows == ["| evotorch | center_learning_rate 0.5 | 100 | 1920 | 20 | 20 | – |",
                     "| evotorch | center_learning_rate 2 | 100 | 1920 | 3000 | 3500 | 1280 |"]
+
+
+def test_a_later_sessions_folder_adds_its_implementations_with_its_own_engine_runs(tmp_path: Path) -> None:
+    def write(folder: str, impl: str, seed: int, steps: int) -> None:
+        (tmp_path / folder / impl).mkdir(parents=True, exist_ok=True)
+        doc = {"implementation": impl, "seed": seed, "task": {"env_id": "Pendulum-v1"}, "curve": [],
+               "test_return": -1000.0, "env_steps": steps, "episodes": 10, "train_wall_s": 1.0,
+               "peak_pss_mb": 100.0, "process_wall_s": 2.0}
+        (tmp_path / folder / impl / f"seed={seed}.json").write_text(json.dumps(doc))
+
+    write("first", "engine", 0, 30000)
+    write("first", "sb3", 0, 6000)
+    write("later", "engine", 0, 10000)  # a machine 3 times slower: EvoTorch's ratio is to this run
+    write("later", "evotorch", 0, 4000)
+    write("later", "sb3", 0, 1)  # the first folder's sb3 row wins
+    rows = results_tables.peers_table(tmp_path / "first", tmp_path / "later").splitlines()
+    assert [r.split(" | ")[:4] for r in rows[2:]] == [["| engine", "1", "30000", "1.00"], ["| sb3", "1", "6000", "0.20"],
+                                                      ["| evotorch", "1", "4000", "0.40"]]

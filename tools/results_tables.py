@@ -596,30 +596,35 @@ def implementations_table(engine_dir: Path, *others: Path) -> str:
     return "\n".join(lines)
 
 
-def peers_table(folder: Path) -> str:
+def peers_table(*folders: Path) -> str:
     """tools/peers on one task: per implementation (a folder of seed=N.json), the training env steps per
     second, how many seeds reach Mania et al.'s threshold and the episodes and training wall-clock to it
     (medians over the seeds reaching it), the final test return over seeds, the peak memory of the whole
     process tree and the process's whole wall time (start-up and evaluations included). The speed is also given
     as a ratio to the engine's run of the same training seed (median over seeds): tools/peers runs a seed's
     implementations one after another, so each ratio is measured in one session on one machine, even when the
-    seeds of a table ran in sessions whose machines differ in speed."""
+    seeds of a table ran in sessions whose machines differ in speed. Several folders (one per session, each
+    with its own engine runs): an implementation's row comes from the first folder that holds it, its ratio
+    from that folder's engine, and the engine's row from the first folder."""
     from tools.peers import IMPLEMENTATIONS
 
-    impls = [folder / i for i in IMPLEMENTATIONS if any((folder / i).glob("seed=*.json"))]
+    impls = [next(f / i for f in folders if any((f / i).glob("seed=*.json"))) for i in IMPLEMENTATIONS
+             if any(any((f / i).glob("seed=*.json")) for f in folders)]
     if not impls:
-        raise ValueError(f"{folder}: no IMPL/seed=N.json")
+        raise ValueError(f"{', '.join(map(str, folders))}: no IMPL/seed=N.json")
 
     def speed(run: dict[str, Any]) -> float:
         return float(run["env_steps"] / run["train_wall_s"])
 
-    engine = {r["seed"]: speed(r) for r in map(_load, sorted((folder / "engine").glob("seed=*.json")))}
+    engines = {f: {r["seed"]: speed(r) for r in map(_load, sorted((f / "engine").glob("seed=*.json")))}
+               for f in folders}
     lines = ["| implementation | seeds | env steps/s (training) | ÷ the engine's, same seed (median) | seeds reaching "
              "the threshold (95 % CI) | episodes to it (median) | training wall to it (s, median) | final return "
              "(test seeds), mean ± 95 % CI | peak memory (MB, PSS) | whole run (s) |",
              "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for impl in impls:
         runs = [_load(path) for path in sorted(impl.glob("seed=*.json"))]
+        engine = engines[impl.parent]
         ratios = [speed(r) / engine[r["seed"]] for r in runs if r["seed"] in engine]
         threshold = MANIA_TABLE1.get(runs[0]["task"]["env_id"].split("-")[0], (None, None))[0]
         hits = [next((p for p in r["curve"] if p["eval_return"] >= threshold), None) if threshold else None
