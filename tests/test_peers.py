@@ -161,3 +161,17 @@ def test_a_later_sessions_folder_adds_its_implementations_with_its_own_engine_ru
     rows = results_tables.peers_table(tmp_path / "first", tmp_path / "later").splitlines()
     assert [r.split(" | ")[:4] for r in rows[2:]] == [["| engine", "1", "30000", "1.00"], ["| sb3", "1", "6000", "0.20"],
                                                       ["| evotorch", "1", "4000", "0.40"]]
+
+
+def test_the_halfcheetah_prose_lists_each_seeds_episodes_to_3430_as_the_files_hold_them() -> None:
+    import re
+
+    repo = Path(__file__).resolve().parents[1]
+    text = " ".join((repo / "docs" / "gymnasium.md").read_text().split())
+    listed = re.search(r"Per seed, in episodes to 3430: the engine ([\d, ]+); sb3 ([\d, ]+); sb3-async ([\d, ]+)\.", text)
+    assert listed, "docs/gymnasium.md: the HalfCheetah per-seed sentence is gone"
+    for impl, prose in zip(("engine", "sb3", "sb3-async"), listed.groups()):
+        runs = [json.loads(p.read_text()) for p in (repo / "results/peers/halfcheetah" / impl).glob("seed=*.json")]
+        firsts = [next(p["episodes"] for p in r["curve"] if p["eval_return"] >= 3430)
+                  for r in sorted(runs, key=lambda r: r["seed"])]
+        assert [int(x) for x in prose.strip(", ").split(", ")] == firsts, impl
