@@ -135,7 +135,8 @@ def test_the_tuning_table_lists_each_candidate_by_its_setting(tmp_path: Path) ->
     for lr, returns in ((2.0, [1000.0, 3500.0, 3000.0]), (0.5, [-5.0, 10.0, 20.0])):
         folder = tmp_path / f"lr={lr}" / "evotorch"
         folder.mkdir(parents=True)
-        curve = [{"iteration": 10 * (i + 1), "episodes": 640 * (i + 1), "eval_return": r} for i, r in enumerate(returns)]
+        curve = [{"iteration": 10 * (i + 1), "episodes": 640 * (i + 1), "eval_return": r}
+                 for i, r in enumerate(returns)]
         doc = {"implementation": "evotorch", "seed": 100, "task": {"env_id": "HalfCheetah-v5"},
                "settings": {"center_learning_rate": lr}, "curve": curve, "episodes": 1920}
         (folder / "seed=100.json").write_text(json.dumps(doc))
@@ -159,7 +160,8 @@ def test_a_later_sessions_folder_adds_its_implementations_with_its_own_engine_ru
     write("later", "evotorch", 0, 4000)
     write("later", "sb3", 0, 1)  # the first folder's sb3 row wins
     rows = results_tables.peers_table(tmp_path / "first", tmp_path / "later").splitlines()
-    assert [r.split(" | ")[:4] for r in rows[2:]] == [["| engine", "1", "30000", "1.00"], ["| sb3", "1", "6000", "0.20"],
+    assert [r.split(" | ")[:4] for r in rows[2:]] == [["| engine", "1", "30000", "1.00"],
+                                                      ["| sb3", "1", "6000", "0.20"],
                                                       ["| evotorch", "1", "4000", "0.40"]]
 
 
@@ -168,9 +170,10 @@ def test_the_halfcheetah_prose_lists_each_seeds_episodes_to_3430_as_the_files_ho
 
     repo = Path(__file__).resolve().parents[1]
     text = " ".join((repo / "docs" / "gymnasium.md").read_text().split())
-    listed = re.search(r"Per seed, in episodes to 3430: the engine ([\d, ]+); sb3 ([\d, ]+); sb3-async ([\d, ]+)\.", text)
+    listed = re.search(r"Per seed, in episodes to 3430: the engine ([\d, ]+); sb3 ([\d, ]+); "
+                       r"sb3-async ([\d, ]+)\.", text)
     assert listed, "docs/gymnasium.md: the HalfCheetah per-seed sentence is gone"
-    for impl, prose in zip(("engine", "sb3", "sb3-async"), listed.groups()):
+    for impl, prose in zip(("engine", "sb3", "sb3-async"), listed.groups(), strict=True):
         runs = [json.loads(p.read_text()) for p in (repo / "results/peers/halfcheetah" / impl).glob("seed=*.json")]
         firsts = [next(p["episodes"] for p in r["curve"] if p["eval_return"] >= 3430)
                   for r in sorted(runs, key=lambda r: r["seed"])]

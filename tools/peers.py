@@ -272,7 +272,9 @@ def run_evotorch(task: Task, seed: int, actors: int, center_lr: float) -> dict[s
 
 def settings(impl: str, task: Task, evotorch_lr: float | None) -> dict[str, float]:
     """What a run of `impl` was given beyond the task (recorded in its file; a rerun must match it)."""
-    return {"center_learning_rate": task.step_size if evotorch_lr is None else evotorch_lr} if impl == "evotorch" else {}
+    if impl != "evotorch":
+        return {}
+    return {"center_learning_rate": task.step_size if evotorch_lr is None else evotorch_lr}
 
 
 def run(impl: str, task: Task, seed: int, given: dict[str, float]) -> dict[str, Any]:

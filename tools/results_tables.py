@@ -637,7 +637,8 @@ def peers_table(*folders: Path) -> str:
             return "–" if not values else f"{float(np.median(values)):.{digits}f}"
 
         lines.append(
-            f"| {impl.name} | {len(runs)} | {median([speed(r) for r in runs])} | {median(ratios, 2)} | {share} | {median([h['episodes'] for h in reached])} | "
+            f"| {impl.name} | {len(runs)} | {median([speed(r) for r in runs])} | {median(ratios, 2)} | "
+            f"{share} | {median([h['episodes'] for h in reached])} | "
             f"{median([h['train_wall_s'] for h in reached])} | "
             f"{_pm(evaluation.spread([r['test_return'] for r in runs]), 0)} | "
             f"{median([r['peak_pss_mb'] for r in runs])} | {median([r['process_wall_s'] for r in runs])} |")
