@@ -178,3 +178,18 @@ def test_the_halfcheetah_prose_lists_each_seeds_episodes_to_3430_as_the_files_ho
         firsts = [next(p["episodes"] for p in r["curve"] if p["eval_return"] >= 3430)
                   for r in sorted(runs, key=lambda r: r["seed"])]
         assert [int(x) for x in prose.strip(", ").split(", ")] == firsts, impl
+
+
+def test_the_tuning_chooses_the_rate_that_reaches_the_threshold_first_else_the_best_last_return(tmp_path: Path) -> None:
+    def write(lr: float, returns: list[float]) -> None:
+        folder = tmp_path / f"lr={lr}" / "evotorch"
+        folder.mkdir(parents=True)
+        curve = [{"episodes": 640 * (i + 1), "eval_return": r} for i, r in enumerate(returns)]
+        (folder / "seed=100.json").write_text(json.dumps({"settings": {"center_learning_rate": lr}, "curve": curve}))
+
+    write(0.5, [10.0, 20.0, 30.0])
+    write(2.0, [100.0, 900.0, 800.0])
+    assert peers.chosen_rate(tmp_path, threshold=1000.0) == 2.0  # neither reaches: the higher last return
+    write(8.0, [100.0, 1200.0, 300.0])
+    write(32.0, [100.0, 200.0, 1500.0])
+    assert peers.chosen_rate(tmp_path, threshold=1000.0) == 8.0  # reached at 1280 episodes, before 32's 1920

@@ -277,6 +277,21 @@ def settings(impl: str, task: Task, evotorch_lr: float | None) -> dict[str, floa
     return {"center_learning_rate": task.step_size if evotorch_lr is None else evotorch_lr}
 
 
+def chosen_rate(folder: Path | str, threshold: float) -> float:
+    """EvoTorch's centre learning rate a tuning chose (`folder/lr=X/evotorch/seed=N.json`, validation returns
+    only): of the candidates that reach `threshold`, the one in fewest episodes (then the higher last return);
+    if none does, the highest last validation return."""
+    runs = [json.loads(p.read_text()) for p in sorted(Path(folder).glob("*/evotorch/seed=*.json"))]
+    if not runs:
+        raise ValueError(f"{folder}: no lr=X/evotorch/seed=N.json")
+
+    def rank(r: dict[str, Any]) -> tuple[float, float]:
+        hit = next((p["episodes"] for p in r["curve"] if p["eval_return"] >= threshold), math.inf)
+        return hit, -r["curve"][-1]["eval_return"]
+
+    return float(min(runs, key=rank)["settings"]["center_learning_rate"])
+
+
 def run(impl: str, task: Task, seed: int, given: dict[str, float]) -> dict[str, Any]:
     if impl == "engine":
         return run_engine(task, seed)

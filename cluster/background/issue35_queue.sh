@@ -49,9 +49,29 @@ step reference-swimmer python -m tools.reference_ars --env Swimmer-v5 --seeds 0:
   --out "$runs/reference_ars/swimmer"
 wait $sweep_pid
 copy_seeds peers
-for task in swimmer halfcheetah; do  # each run stops at Mania et al.'s threshold (the way there is measured)
-  step "peers-$task" python -m tools.peers --task $task --seeds 0:4 --stop-at threshold --out "$runs/peers/$task"
-done
+# each run stops at Mania et al.'s threshold (the way there is measured); HalfCheetah's EvoTorch runs apart (below)
+step peers-swimmer python -m tools.peers --task swimmer --seeds 0:4 --stop-at threshold --out "$runs/peers/swimmer"
+step peers-halfcheetah python -m tools.peers --task halfcheetah --seeds 0:4 --impl engine,sb3,sb3-async \
+  --stop-at threshold --out "$runs/peers/halfcheetah"
+# EvoTorch at its own centre learning rate, chosen on the validation seeds (training seed 100, α/ν × {1, 4, 16,
+# 64}; results/peers/tuning/TASK_evotorch), each seed beside an engine rerun of that seed in the same session
+# (the peers table joins the folder to the task's: results: peers results/peers/TASK,results/peers/TASK_evotorch)
+tune_evotorch() {  # task, iterations, rates…
+  local task=$1 iterations=$2 lr; shift 2
+  for lr in "$@"; do
+    step "tune-evotorch-$task-$lr" python -m tools.peers --task "$task" --seeds 100:100 --impl evotorch \
+      --iterations "$iterations" --evotorch-lr "$lr" --out "$runs/peers/tuning/${task}_evotorch/lr=$lr"
+  done; }
+chosen_rate() {  # task, threshold: the rate its tuning chose (tools/peers.chosen_rate)
+  python -c "from tools.peers import chosen_rate; print(chosen_rate('$runs/peers/tuning/${1}_evotorch', $2))"; }
+tune_evotorch halfcheetah 60 0.6667 2.667 10.67 42.67
+step peers-halfcheetah-evotorch python -m tools.peers --task halfcheetah --seeds 0:4 --impl engine,evotorch \
+  --evotorch-lr "$(chosen_rate halfcheetah 3430)" \
+  --stop-at threshold --out "$runs/peers/halfcheetah_evotorch"
+tune_evotorch swimmer 1000 2 8 32 128
+step peers-swimmer-evotorch python -m tools.peers --task swimmer --seeds 0:4 --impl engine,evotorch \
+  --evotorch-lr "$(chosen_rate swimmer 325)" \
+  --stop-at threshold --out "$runs/peers/swimmer_evotorch"
 humanoid() {  # seed: to 6000 (eval.stop_at) under tools/cpu_record, resumed from its checkpoint after a cut
   local s=$1 out=$runs/humanoid/seed=$1 banked=cluster/background/banked/humanoid
   # a run cut with an earlier session's machine, banked in git (below): resumed from its last checkpoint
