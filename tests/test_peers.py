@@ -65,7 +65,8 @@ def test_a_run_stops_at_the_evaluation_that_reaches_stop_at(tmp_path: Path, caps
         assert [(p["iteration"], p["episodes"], p["env_steps"]) for p in doc["curve"]] == [(2, 8, 1600)], impl
         assert (doc["env_steps"], doc["episodes"], doc["task"]["stop_at"]) == (1600, 8, -1e5), impl
         assert doc["train_wall_s"] == doc["curve"][0]["train_wall_s"], impl
-    assert doc["settings"] == {"center_learning_rate": 0.02}  # EvoTorch at the config's α, recorded
+    evotorch = json.loads((tmp_path / "out" / "evotorch" / "seed=0.json").read_text())
+    assert evotorch["settings"] == {"center_learning_rate": 0.02}  # EvoTorch at the config's α, recorded
     capsys.readouterr()
     # the same folder with another stop: refused by name, nothing rerun
     assert peers.main([*args[:4], "--stop-at=-2000", *args[5:]]) == 2

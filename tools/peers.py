@@ -281,9 +281,13 @@ def chosen_rate(folder: Path | str, threshold: float) -> float:
     """EvoTorch's centre learning rate a tuning chose (`folder/lr=X/evotorch/seed=N.json`, validation returns
     only): of the candidates that reach `threshold`, the one in fewest episodes (then the higher last return);
     if none does, the highest last validation return."""
-    runs = [json.loads(p.read_text()) for p in sorted(Path(folder).glob("*/evotorch/seed=*.json"))]
+    paths = sorted(Path(folder).glob("*/evotorch/seed=*.json"))
+    runs = [json.loads(p.read_text()) for p in paths]
     if not runs:
         raise ValueError(f"{folder}: no lr=X/evotorch/seed=N.json")
+    unnamed = [str(p) for p, r in zip(paths, runs, strict=True) if "center_learning_rate" not in r.get("settings", {})]
+    if unnamed:
+        raise ValueError(f"{unnamed[0]}: records no center_learning_rate (a run from before --evotorch-lr)")
 
     def rank(r: dict[str, Any]) -> tuple[float, float]:
         hit = next((p["episodes"] for p in r["curve"] if p["eval_return"] >= threshold), math.inf)
