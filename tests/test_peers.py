@@ -8,6 +8,7 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tools import peers, results_tables
@@ -112,6 +113,26 @@ def test_sb3_async_is_reproducible_from_its_seed(tmp_path: Path) -> None:
     first, second = (peers.run_sb3(task, 0, processes=2) for _ in range(2))
     assert [p["eval_return"] for p in first["curve"]] == [p["eval_return"] for p in second["curve"]]
     assert first["test_return"] == second["test_return"]
+
+
+def test_evotorch_envs_take_their_first_reset_seed_from_the_actors_generator() -> None:
+    # GymNE resets its actors' envs with no seed, so gymnasium drew OS entropy: the resets ignored the
+    # training seed. EvoTorch seeds each actor's numpy from the driver's seed; the first reset now draws from it
+    pytest.importorskip("gymnasium")
+    make = peers._first_reset_seeded("Pendulum-v1")
+
+    def first_observation(seed: int) -> list[float]:
+        np.random.seed(seed)
+        env = make()
+        observation, _ = env.reset()
+        env.close()
+        return observation.tolist()
+
+    assert first_observation(3) == first_observation(3) != first_observation(4)
+    np.random.seed(3)
+    env = make()
+    assert env.reset(seed=7)[0].tolist() == make().reset(seed=7)[0].tolist()  # a given seed is kept
+    env.close()
 
 
 def test_the_speed_ratio_pairs_each_run_with_the_engines_run_of_its_seed(tmp_path: Path) -> None:

@@ -6,20 +6,21 @@
 Every implementation trains a linear policy on the task of `configs/mujoco/<task>.yaml` with that file's
 settings (N directions, b, α, ν, shift, the iteration budget): this engine (`ars-dist train` on 2 Ray
 workers); sb3-contrib's ARS, in one process (`sb3`) and with `AsyncEval` on 2 processes (`sb3-async`),
-observations normalised by `VecNormalize` (no reward normalisation, rl-zoo's setting); EvoTorch's PGPE
-on 2 Ray actors (`evotorch`), its closest ARS-like setting: symmetric pairs, population 2N, a fixed
-ν (stdev learning rate 0), plain SGD on centred ranks (EvoTorch has no top-b nor σ_R scaling), with
-its own observation normalisation. Its centre learning rate is α unless `--evotorch-lr` says otherwise:
-α read literally is not ARS's step: PGPE's gradient, Σ (u⁺ − u⁻)/2 · ν δ / N over rank utilities u in
-[−0.5, 0.5], is in θ's units and carries the factor ν, which ARS's step α Σ (r⁺ − r⁻) δ / (b σ_R) does not,
-so at the same α EvoTorch moves ν times as far or less (ν is 0.03 on HalfCheetah, 0.01 on Swimmer). Each
-run records the rate it used. Each run is a child process; the parent samples the PSS of its whole
-process tree (Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the
-current policy runs on the config's validation seeds, and the final one on its test seeds; the training
-wall-clock leaves these evaluations out. With `--stop-at`, a run ends at the first evaluation whose return
-reaches it (`threshold`: Mania et al.'s for the task), and its test return is that policy's: what is measured
-is the way to the threshold, and a run past it only adds wall time. One `IMPL/seed=N.json` per run
-(resumable); the table is results_tables' `peers` kind.
+observations normalised by `VecNormalize` (no reward normalisation, rl-zoo's setting); EvoTorch's PGPE on 2
+Ray actors (`evotorch`), its closest ARS-like setting: symmetric pairs, population 2N, a fixed ν (stdev
+learning rate 0), plain SGD on centred ranks (EvoTorch has no top-b nor σ_R scaling), with its own observation
+normalisation, and each actor's env seeded at its first reset from the actor's generator (EvoTorch's own
+resets are unseeded, so its runs did not repeat). Its centre learning rate is α unless `--evotorch-lr` says
+otherwise: α read literally is not ARS's step: PGPE's gradient, Σ (u⁺ − u⁻)/2 · ν δ / N over rank utilities u
+in [−0.5, 0.5], is in θ's units and carries the factor ν, which ARS's step α Σ (r⁺ − r⁻) δ / (b σ_R) does not,
+so at the same α EvoTorch moves ν times as far or less (ν is 0.03 on HalfCheetah, 0.01 on Swimmer). Each run
+records the rate it used. Each run is a child process; the parent samples the PSS of its whole process tree
+(Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the current policy runs
+on the config's validation seeds, and the final one on its test seeds; the training wall-clock leaves these
+evaluations out. With `--stop-at`, a run ends at the first evaluation whose return reaches it (`threshold`:
+Mania et al.'s for the task), and its test return is that policy's: what is measured is the way to the
+threshold, and a run past it only adds wall time. One `IMPL/seed=N.json` per run (resumable); the table is
+results_tables' `peers` kind.
 """
 
 from __future__ import annotations
@@ -221,6 +222,26 @@ def run_sb3(task: Task, seed: int, processes: int) -> dict[str, Any]:
 
 
 # ---------------------------------------------------------------------------------------------- EvoTorch
+def _first_reset_seeded(env_id: str) -> Callable[..., Any]:
+    """A GymNE env maker whose env seeds its first reset from numpy's global generator. EvoTorch resets its
+    envs with no seed, and gymnasium then draws OS entropy: two runs of one training seed learned
+    differently. EvoTorch seeds each actor's numpy from the driver's generators, which run_evotorch seeds."""
+    import gymnasium as gym
+
+    class FirstResetSeeded(gym.Wrapper):  # defined here so Ray ships it by value to EvoTorch's actors
+        def __init__(self, env: Any) -> None:
+            super().__init__(env)
+            self._first = True
+
+        def reset(self, *, seed: int | None = None, options: dict | None = None) -> Any:
+            if seed is None and self._first:
+                seed = int(np.random.randint(2**31 - 1))
+            self._first = False
+            return self.env.reset(seed=seed, options=options)
+
+    return lambda **kwargs: FirstResetSeeded(gym.make(env_id, **kwargs))
+
+
 def run_evotorch(task: Task, seed: int, actors: int, center_lr: float) -> dict[str, Any]:
     """EvoTorch's PGPE in its closest ARS-like setting on `actors` Ray actors, its centre moved by SGD at
     `center_lr`."""
@@ -236,7 +257,7 @@ def run_evotorch(task: Task, seed: int, actors: int, center_lr: float) -> dict[s
     torch.manual_seed(seed)
     if actors > 1:  # a private local Ray (not a cluster named by RAY_ADDRESS), as the engine starts its own
         ray.init(address="local", num_cpus=actors, include_dashboard=False, log_to_driver=False)
-    problem = GymNE(env=task.env_id, network="Linear(obs_length, act_length, bias=False)",
+    problem = GymNE(env=_first_reset_seeded(task.env_id), network="Linear(obs_length, act_length, bias=False)",
                     observation_normalization=True, num_episodes=1, decrease_rewards_by=task.shift or None,
                     initial_bounds=(0.0, 0.0), num_actors=actors if actors > 1 else None)
     searcher = PGPE(problem, popsize=2 * task.directions, center_learning_rate=center_lr,
@@ -267,7 +288,8 @@ def run_evotorch(task: Task, seed: int, actors: int, center_lr: float) -> dict[s
     if actors > 1:
         problem.kill_actors()
         ray.shutdown()
-    return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": episodes, "train_wall_s": wall}
+    return {"curve": curve, "test_return": test, "env_steps": steps, "episodes": episodes, "train_wall_s": wall,
+            "env_resets": "seeded"}  # runs without this key reset their envs from OS entropy
 
 
 def settings(impl: str, task: Task, evotorch_lr: float | None) -> dict[str, float]:
