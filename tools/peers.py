@@ -10,17 +10,18 @@ observations normalised by `VecNormalize` (no reward normalisation, rl-zoo's set
 Ray actors (`evotorch`), its closest ARS-like setting: symmetric pairs, population 2N, a fixed ν (stdev
 learning rate 0), plain SGD on centred ranks (EvoTorch has no top-b nor σ_R scaling), with its own observation
 normalisation, and each actor's env seeded at its first reset from the actor's generator (EvoTorch's own
-resets are unseeded, so its runs did not repeat). Its centre learning rate is α unless `--evotorch-lr` says
-otherwise: α read literally is not ARS's step: PGPE's gradient, Σ (u⁺ − u⁻)/2 · ν δ / N over rank utilities u
-in [−0.5, 0.5], is in θ's units and carries the factor ν, which ARS's step α Σ (r⁺ − r⁻) δ / (b σ_R) does not,
-so at the same α EvoTorch moves ν times as far or less (ν is 0.03 on HalfCheetah, 0.01 on Swimmer). Each run
-records the rate it used. Each run is a child process; the parent samples the PSS of its whole process tree
-(Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the current policy runs
-on the config's validation seeds, and the final one on its test seeds; the training wall-clock leaves these
-evaluations out. With `--stop-at`, a run ends at the first evaluation whose return reaches it (`threshold`:
-Mania et al.'s for the task), and its test return is that policy's: what is measured is the way to the
-threshold, and a run past it only adds wall time. One `IMPL/seed=N.json` per run (resumable); the table is
-results_tables' `peers` kind.
+resets are unseeded: they ignored the training seed; its runs still do not repeat bit for bit, as its actor
+pool hands each half of the population to whichever actor is idle). Its centre learning rate is α unless
+`--evotorch-lr` says otherwise: α read literally is not ARS's step: PGPE's gradient, Σ (u⁺ − u⁻)/2 · ν δ / N
+over rank utilities u in [−0.5, 0.5], is in θ's units and carries the factor ν, which ARS's step α Σ (r⁺ − r⁻)
+δ / (b σ_R) does not, so at the same α EvoTorch moves ν times as far or less (ν is 0.03 on HalfCheetah, 0.01
+on Swimmer). Each run records the rate it used. Each run is a child process; the parent samples the PSS of its
+whole process tree (Ray daemons and actors included) for the peak memory. Every `eval.every` iterations the
+current policy runs on the config's validation seeds, and the final one on its test seeds; the training
+wall-clock leaves these evaluations out. With `--stop-at`, a run ends at the first evaluation whose return
+reaches it (`threshold`: Mania et al.'s for the task), and its test return is that policy's: what is measured
+is the way to the threshold, and a run past it only adds wall time. One `IMPL/seed=N.json` per run
+(resumable); the table is results_tables' `peers` kind.
 """
 
 from __future__ import annotations
@@ -224,8 +225,8 @@ def run_sb3(task: Task, seed: int, processes: int) -> dict[str, Any]:
 # ---------------------------------------------------------------------------------------------- EvoTorch
 def _first_reset_seeded(env_id: str) -> Callable[..., Any]:
     """A GymNE env maker whose env seeds its first reset from numpy's global generator. EvoTorch resets its
-    envs with no seed, and gymnasium then draws OS entropy: two runs of one training seed learned
-    differently. EvoTorch seeds each actor's numpy from the driver's generators, which run_evotorch seeds."""
+    envs with no seed, and gymnasium then draws OS entropy, whatever the training seed. EvoTorch seeds each
+    actor's numpy from the driver's generators, which run_evotorch seeds."""
     import gymnasium as gym
 
     class FirstResetSeeded(gym.Wrapper):  # defined here so Ray ships it by value to EvoTorch's actors
