@@ -14,8 +14,8 @@
 #   setsid nohup cluster/background/issue35_queue.sh CLONE RUNS LOGS > LOGS/queue.out 2>&1 &
 #
 # Publish from the main checkout: python -m tools.publish RUNS/mania_TASK results/mania/TASK, and copy
-# RUNS/reference_ars/swimmer/seed=*.json to results/reference_ars/swimmer/, RUNS/peers/swimmer/* to
-# results/peers/swimmer/.
+# RUNS/reference_ars/swimmer/seed=*.json to results/reference_ars/swimmer/, RUNS/peers/TASK/* to
+# results/peers/TASK/ (TASK: swimmer, halfcheetah, swimmer_evotorch, halfcheetah_evotorch).
 # A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
 # main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and the finished
 # peers runs (cp -p RUNS/peers/TASK/IMPL/seed=N.json cluster/background/banked/peers/TASK/IMPL/), and commit; the
@@ -50,7 +50,8 @@ step reference-swimmer python -m tools.reference_ars --env Swimmer-v5 --seeds 0:
 wait $sweep_pid
 copy_seeds peers
 # each run stops at Mania et al.'s threshold (the way there is measured); HalfCheetah's EvoTorch runs apart (below)
-step peers-swimmer python -m tools.peers --task swimmer --seeds 0:4 --stop-at threshold --out "$runs/peers/swimmer"
+step peers-swimmer python -m tools.peers --task swimmer --seeds 0:4 --impl engine,sb3,sb3-async --stop-at threshold \
+  --out "$runs/peers/swimmer"  # its EvoTorch at α: results/peers/swimmer_evotorch_at_alpha
 step peers-halfcheetah python -m tools.peers --task halfcheetah --seeds 0:4 --impl engine,sb3,sb3-async \
   --stop-at threshold --out "$runs/peers/halfcheetah"
 # EvoTorch at its own centre learning rate, chosen on the validation seeds (training seed 100, α/ν × {1, 4, 16,
