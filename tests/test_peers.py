@@ -168,6 +168,22 @@ def test_the_tuning_table_lists_each_candidate_by_its_setting(tmp_path: Path) ->
                     "| evotorch | center_learning_rate 2 | 100 | 1920 | 3000 | 3500 | 1280 |"]
 
 
+def test_the_tuning_table_reads_an_engine_sweep_one_row_per_cell(tmp_path: Path) -> None:
+    cells = []
+    for alpha, returns in ((0.04, [30.0, 20.0]), (0.005, [200.0, 330.0])):
+        name = f"step_size={alpha}__seed=100"
+        (tmp_path / "cells" / name).mkdir(parents=True)
+        (tmp_path / "cells" / name / "config.yaml").write_text(
+            f"seed: 100\nars: {{step_size: {alpha}}}\nworkers: {{env: 'gymnasium:Swimmer-v5'}}\n")
+        curve = [{"iteration": 20 * (i + 1), "episodes": 40 * (i + 1), "eval_return": r} for i, r in enumerate(returns)]
+        cells.append({"cell": name, "values": {"ars.step_size": alpha, "seed": 100}, "learning_curve": curve})
+    (tmp_path / "results.json").write_text(json.dumps({"cells": cells}))
+    rows = results_tables.peers_tuning_table(tmp_path).splitlines()[2:]
+    # by α; Swimmer's 325 first reached at the second evaluation (80 episodes) of α = 0.005
+    assert rows == ["| engine | step_size 0.005 | 100 | 80 | 330 | 330 | 80 |",
+                    "| engine | step_size 0.04 | 100 | 80 | 20 | 30 | – |"]
+
+
 def test_a_later_sessions_folder_adds_its_implementations_with_its_own_engine_runs(tmp_path: Path) -> None:
     def write(folder: str, impl: str, seed: int, steps: int) -> None:
         (tmp_path / folder / impl).mkdir(parents=True, exist_ok=True)

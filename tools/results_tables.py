@@ -645,12 +645,29 @@ def peers_table(*folders: Path) -> str:
     return "\n".join(lines)
 
 
+def _sweep_tuning_runs(folder: Path) -> list[dict[str, Any]]:
+    """A sweep's cells as tools/peers tuning runs: the engine, its grid values (the seed apart) as settings."""
+    runs = []
+    for cell in _load(folder / "results.json")["cells"]:
+        config = yaml.safe_load((folder / "cells" / cell["cell"] / "config.yaml").read_text())
+        curve = cell["learning_curve"]
+        runs.append({"implementation": "engine", "seed": config["seed"], "curve": curve,
+                     "episodes": curve[-1]["episodes"] if curve else 0,
+                     "task": {"env_id": config["workers"]["env"].removeprefix("gymnasium:")},
+                     "settings": {k.split(".")[-1]: v for k, v in cell["values"].items() if k != "seed"}})
+    return sorted(runs, key=lambda r: sorted(r["settings"].items()))
+
+
 def peers_tuning_table(folder: Path) -> str:
     """A tuning of one peer on the validation seeds: `folder/SETTING/IMPL/seed=N.json` per candidate (tools/peers
     runs), each with the settings it was given, its budget, and its validation returns (the last evaluation, the
-    best, and the episodes to the first reaching Mania et al.'s threshold)."""
-    runs = sorted((_load(path) for path in folder.glob("*/*/seed=*.json")),
-                  key=lambda r: sorted(r.get("settings", {}).items()))
+    best, and the episodes to the first reaching Mania et al.'s threshold). A sweep folder (`results.json`, e.g.
+    the engine's α on a grid) gives the same rows, one per cell, its grid values but the seed as settings."""
+    if (folder / "results.json").is_file():
+        runs = _sweep_tuning_runs(folder)
+    else:
+        runs = sorted((_load(path) for path in folder.glob("*/*/seed=*.json")),
+                      key=lambda r: sorted(r.get("settings", {}).items()))
     if not runs:
         raise ValueError(f"{folder}: no SETTING/IMPL/seed=N.json")
     lines = ["| implementation | settings | training seed | episodes | validation return, last | validation return, "
