@@ -209,13 +209,14 @@ def test_the_halfcheetah_prose_lists_each_seeds_episodes_to_3430_as_the_files_ho
     repo = Path(__file__).resolve().parents[1]
     text = " ".join((repo / "docs" / "gymnasium.md").read_text().split())
     listed = re.search(r"Per seed, in episodes to 3430: the engine ([\d, ]+); sb3 ([\d, ]+); "
-                       r"sb3-async ([\d, ]+)\.", text)
+                       r"sb3-async ([\d, ]+); EvoTorch ([\d, –]+)\.", text)
     assert listed, "docs/gymnasium.md: the HalfCheetah per-seed sentence is gone"
-    for impl, prose in zip(("engine", "sb3", "sb3-async"), listed.groups(), strict=True):
-        runs = [json.loads(p.read_text()) for p in (repo / "results/peers/halfcheetah" / impl).glob("seed=*.json")]
-        firsts = [next(p["episodes"] for p in r["curve"] if p["eval_return"] >= 3430)
+    folders = ("halfcheetah", "halfcheetah", "halfcheetah", "halfcheetah_evotorch")
+    for impl, folder, prose in zip(("engine", "sb3", "sb3-async", "evotorch"), folders, listed.groups(), strict=True):
+        runs = [json.loads(p.read_text()) for p in (repo / "results/peers" / folder / impl).glob("seed=*.json")]
+        firsts = [str(next((p["episodes"] for p in r["curve"] if p["eval_return"] >= 3430), "–"))
                   for r in sorted(runs, key=lambda r: r["seed"])]
-        assert [int(x) for x in prose.strip(", ").split(", ")] == firsts, impl
+        assert prose.strip(", ").split(", ") == firsts, impl
 
 
 def test_the_tuning_chooses_the_rate_that_reaches_the_threshold_first_else_the_best_last_return(tmp_path: Path) -> None:
