@@ -90,6 +90,12 @@ for task in hopper halfcheetah walker2d; do
   prefill "mania/$task" "mania_$task"
   step "sweep-mania_$task" ars-dist sweep "configs/sweeps/mania_$task.yaml" --out "$runs/mania_$task"
 done
+# the engine's α on Swimmer, tuned on the validation seeds as EvoTorch's rate was, then its 10 seeds at the chosen α
+prefill mania_swimmer_alpha
+step sweep-mania_swimmer_alpha ars-dist sweep configs/sweeps/mania_swimmer_alpha.yaml --out "$runs/mania_swimmer_alpha"
+prefill mania_tuned_alpha/swimmer mania_swimmer_tuned_alpha
+step sweep-mania_swimmer_tuned_alpha ars-dist sweep configs/sweeps/mania_swimmer_tuned_alpha.yaml \
+  --out "$runs/mania_swimmer_tuned_alpha"
 humanoid 0
 prefill mania/ant mania_ant
 step sweep-mania_ant ars-dist sweep configs/sweeps/mania_ant.yaml --out "$runs/mania_ant"

@@ -1,0 +1,11 @@
+# Issue 35: mania_swimmer.yaml at the α that mania_swimmer_alpha.yaml chose on the validation seeds (0.005:
+# 325 at 240 episodes on training seed 100, where 0.01 took 1560 and 0.02 did not reach it), the same 10
+# training seeds, budget and settings otherwise; the final policy on 10 test seeds. Against results/mania/swimmer
+# in docs/gymnasium.md's implementations table.
+name: mania_swimmer_tuned_alpha
+base: ../mujoco/swimmer.yaml
+set: {ars.step_size: 0.005}
+grid:
+  seed: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
+controllers: [ars]
+parallel: 1
