@@ -1,5 +1,5 @@
 # Issue 35: mania_swimmer.yaml at the α that mania_swimmer_alpha.yaml chose on the validation seeds (0.005:
-# 325 at 240 episodes on training seed 100, where 0.01 took 1560 and 0.02 did not reach it), the same 10
+# 325 at 240 episodes on training seed 100, 0.04 at 400 then down to 149, 0.01 at 1560, 0.02 never), the same 10
 # training seeds, budget and settings otherwise; the final policy on 10 test seeds. Against results/mania/swimmer
 # in docs/gymnasium.md's implementations table.
 name: mania_swimmer_tuned_alpha
