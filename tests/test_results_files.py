@@ -300,16 +300,26 @@ def test_meter_table_compares_the_two_trainings_under_each_window(tmp_path: Path
 def test_bank_keeps_an_unfinished_sweeps_finished_cells_and_prefill_puts_them_back(tmp_path: Path) -> None:
     """A session's machine does not outlive it: `publish --bank` copies each finished cell (whole) of a sweep
     still running, and the queue's `prefill` (cluster/background/queue_steps.sh) puts them back in a fresh
-    runs folder as finished, with their policies and inputs; an unfinished cell is neither banked nor put back."""
+    runs folder as finished, with their policies and inputs; an unfinished cell without a checkpoint is neither
+    banked nor put back; one with checkpoints is banked cut (its newest checkpoint) and put back as its run
+    folder, until it finishes and is banked whole."""
+    from ars_dist.algo.running_stats import RunningStats
+    from ars_dist.config import Config
+    from ars_dist.store import checkpoints
 
     sweep = tmp_path / "runs" / "s"
-    for cell, finished in (("seed=0", True), ("seed=1", False)):
+    for cell, finished in (("seed=0", True), ("seed=1", False), ("seed=2", False)):
         run = sweep / "cells" / cell / "run"
         (run / "checkpoints").mkdir(parents=True)
         for name in ("config.yaml", "policy.npz", "policy_best.npz", "inputs.json"):
             (run / name).write_text(f"{cell} {name}")
         if finished:
             (sweep / "cells" / cell / "result.json").write_text(f'{{"cell": "{cell}"}}')
+    cut_run = sweep / "cells" / "seed=2" / "run"
+    for iteration in (10, 20):  # seed=2 cut at iteration 25: checkpoints 10 and 20
+        checkpoints.save(cut_run, checkpoints.Checkpoint.of(
+            iteration, np.full(3, iteration / 10), RunningStats.empty(3), np.zeros(3), RunningStats.empty(3), None,
+            Config(), ["a", "b", "c"]), keep=3)
     clone = tmp_path / "clone"
     (clone / "cluster" / "background").mkdir(parents=True)
     shutil.copy2(REPO / "cluster/background/queue_steps.sh", clone / "cluster/background/")
@@ -318,17 +328,27 @@ def test_bank_keeps_an_unfinished_sweeps_finished_cells_and_prefill_puts_them_ba
     assert sorted(str(p.relative_to(banked)) for p in banked.rglob("*")) == [
         "seed=0", "seed=0/config.yaml", "seed=0/inputs.json", "seed=0/policy.npz", "seed=0/policy_best.npz",
         "seed=0/result.json"]
-    assert publish.bank(sweep, clone / "cluster/background/banked/s") == []  # banked once
+    cut = clone / "cluster/background/banked/s/cut"
+    assert sorted(p.name for p in cut.iterdir()) == ["seed=2"]
+    assert sorted(p.name for p in (cut / "seed=2/checkpoints").iterdir()) == ["ckpt-000020"]
+    assert publish.bank(sweep, clone / "cluster/background/banked/s") == ["seed=2 at ckpt-000020"]  # cells once
     fresh = tmp_path / "fresh"
     group = Path("/proc/self/autogroup").read_text() if Path("/proc/self/autogroup").exists() else None
     subprocess.run(["bash", "-c", f'runs={fresh} log={tmp_path}; . cluster/background/queue_steps.sh; prefill s'],
                    cwd=clone, check=True)
     if group is not None:  # sourced outside a queue's own session, it leaves the caller's priority (was: nice 19)
         assert Path("/proc/self/autogroup").read_text() == group
-    assert sorted(str(p.relative_to(fresh)) for p in fresh.rglob("*") if p.is_file()) == [
+    assert sorted(str(p.relative_to(fresh)) for p in fresh.rglob("*") if p.is_file() and "ckpt-" not in str(p)) == [
         "s/cells/seed=0/result.json", "s/cells/seed=0/run/config.yaml", "s/cells/seed=0/run/inputs.json",
-        "s/cells/seed=0/run/policy.npz", "s/cells/seed=0/run/policy_best.npz"]
+        "s/cells/seed=0/run/policy.npz", "s/cells/seed=0/run/policy_best.npz",
+        "s/cells/seed=2/run/config.yaml", "s/cells/seed=2/run/inputs.json", "s/cells/seed=2/run/policy.npz",
+        "s/cells/seed=2/run/policy_best.npz"]
     assert (fresh / "s/cells/seed=0/run/policy.npz").read_text() == "seed=0 policy.npz"
+    assert checkpoints.latest(fresh / "s/cells/seed=2/run").theta.tolist() == [2.0, 2.0, 2.0]  # what it resumes
+    (sweep / "cells/seed=2/result.json").write_text('{"cell": "seed=2"}')  # seed=2 finished: banked whole
+    (cut_run / "policy.npz").write_text("seed=2 final")
+    assert publish.bank(sweep, clone / "cluster/background/banked/s") == ["seed=2"]
+    assert not (cut / "seed=2").exists() and (banked / "seed=2/policy.npz").read_text() == "seed=2 final"
 
 
 def test_windows_table_shows_the_lead_at_the_line_and_past_it_over_training_seeds(tmp_path: Path) -> None:

@@ -267,3 +267,49 @@ def test_v1_and_v2_are_the_papers_algorithm_computed_by_hand(ray_local, tmp_path
     assert v2_state.stats.count == 3 * 2 * 2 * 20
     np.testing.assert_allclose(v2_state.theta, _ars_by_hand(config), rtol=1e-9)
     assert not np.allclose(v2_state.theta, by_hand, rtol=1e-3)  # normalised states give another θ
+
+
+def test_an_interrupted_sweep_cell_resumes_from_its_checkpoint_to_the_uninterrupted_theta(ray_local,
+                                                                                           tmp_path: Path) -> None:
+    """A sweep cell cut after iteration 2 of 3 (its run folder banked with checkpoint 2) continues from that
+    checkpoint, not from scratch: the same θ, bit for bit, as the cell run whole, with the same learning curve
+    and one metrics row per iteration; a checkpoint made with another config is not resumed."""
+    import json
+    import threading
+
+    from ars_dist.experiments.sweep_grid import Cell
+    from ars_dist.experiments.sweep_run import run_cell
+    from ars_dist.store.run_files import load_policy
+
+    config = Config().replace(**SMALL, **{"checkpoint.every": 1, "logging.mcap": "none"})
+    cell = Cell("seed=0", {"seed": 0}, config)
+
+    class Cut(Exception):
+        pass
+
+    def cut_after_two(row: dict) -> None:
+        if row["iteration"] == 2:
+            raise Cut
+
+    pool = WorkerPool(config, 2)
+    try:
+        whole = run_cell(pool, cell, tmp_path / "whole", {}, threading.Lock(), ["ars"])
+        run = tmp_path / "cut" / "cells" / "seed=0" / "run"
+        with pytest.raises(Cut):
+            train(config, pool, RunDir.create(run, config), cut_after_two)
+        assert sorted(p.name for p in (run / "checkpoints").iterdir()) == ["ckpt-000001", "ckpt-000002"]
+        resumed = run_cell(pool, cell, tmp_path / "cut", {}, threading.Lock(), ["ars"])
+        other = tmp_path / "other" / "cells" / "seed=0" / "run"  # seed 1's checkpoints in seed 0's cell
+        with pytest.raises(Cut):
+            train(config.replace(seed=1), pool, RunDir.create(other, config.replace(seed=1)), cut_after_two)
+        fresh = run_cell(pool, cell, tmp_path / "other", {}, threading.Lock(), ["ars"])
+    finally:
+        pool.shutdown()
+    theta = theta_sha256(load_policy(tmp_path / "whole" / "cells" / "seed=0" / "run" / "policy.npz").theta)
+    assert theta_sha256(load_policy(run / "policy.npz").theta) == theta
+    assert resumed["resumed_from_iteration"] == 2 and "resumed_from_iteration" not in whole
+    assert resumed["controllers"] == whole["controllers"] and resumed["policy_iteration"] == 3
+    assert [json.loads(line)["iteration"] for line in (run / "metrics.jsonl").open()] == [1, 2, 3]
+    assert ([(p["iteration"], p["episodes"]) for p in resumed["learning_curve"]]
+            == [(p["iteration"], p["episodes"]) for p in whole["learning_curve"]])
+    assert "resumed_from_iteration" not in fresh and fresh["controllers"] == whole["controllers"]

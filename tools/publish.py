@@ -7,7 +7,9 @@ has one), the report figures — no checkpoints, no MCAP.
 from their cells with the current statistics, the cells untouched (publish does it on every copy).
 `python -m tools.publish --bank SWEEP_DIR cluster/background/banked/NAME`: the same files of each cell that
 has finished, for a sweep that has not: a machine that does not outlive its session keeps (commits) what its
-sweep finished, and the queue's `prefill` puts those cells back, so the next session runs only the rest.
+sweep finished, and the queue's `prefill` puts those cells back, so the next session runs only the rest. A cell
+cut mid-training is banked as `cut/ID` (its run's files and newest checkpoint, as `--bank-run`); `prefill` puts
+it back as the cell's run folder, which the sweep resumes from that checkpoint to the same θ.
 The copy is assembled in a hidden sibling folder and exchanged with the previous one in one atomic step, so
 an interrupted publish leaves the previous `results/NAME` as it was (the README's tables are checked
 against it).
@@ -72,29 +74,47 @@ def _copy(sweep_dir: Path, out: Path) -> None:
 
 def bank(sweep_dir: Path, dest: Path) -> list[str]:
     """Copy each finished cell of a (possibly unfinished) sweep to `dest/cells/ID`, each cell whole or not at
-    all (staged beside it, then renamed); cells already banked stay as they are. The names banked now."""
+    all (staged beside it, then renamed); cells already banked stay as they are. Each cell cut mid-training
+    with a checkpoint goes to `dest/cut/ID` (replacing an older cut of it), and leaves it once it is banked
+    finished. The names banked now (a cut one as `ID at ckpt-N`)."""
     cells = sweep_dir / "cells"
     if not cells.is_dir():
         raise FileNotFoundError(f"{sweep_dir} is not a sweep folder: no cells/")
     banked = []
-    finished = (c for c in cells.iterdir() if (c / "result.json").is_file() and (c / "run/policy.npz").is_file())
-    for cell in sorted(finished):
-        target = dest / "cells" / cell.name
-        if target.exists():
-            continue
-        target.parent.mkdir(parents=True, exist_ok=True)
-        staging = Path(tempfile.mkdtemp(prefix=f".{cell.name}.", dir=target.parent))
-        try:
-            for source in (cell / name for name in CELL_FILES):
-                if source.exists():
-                    shutil.copy2(source, staging / source.name)
-            staging.chmod(0o755)
-            staging.rename(target)
-        except BaseException:
-            shutil.rmtree(staging, ignore_errors=True)
-            raise
-        banked.append(cell.name)
+    for cell in sorted(c for c in cells.iterdir() if c.is_dir()):
+        finished = (cell / "result.json").is_file() and (cell / "run/policy.npz").is_file()
+        if finished:
+            if _bank_cell(cell, dest / "cells" / cell.name):
+                banked.append(cell.name)
+            shutil.rmtree(dest / "cut" / cell.name, ignore_errors=True)  # superseded by the finished cell
+        elif _has_checkpoint(cell / "run"):
+            banked.append(f"{cell.name} at {bank_run(cell / 'run', dest / 'cut' / cell.name)}")
     return banked
+
+
+def _has_checkpoint(run_dir: Path) -> bool:
+    try:
+        return checkpoints.latest(run_dir).path is not None
+    except checkpoints.CheckpointError:
+        return False
+
+
+def _bank_cell(cell: Path, target: Path) -> bool:
+    """The finished cell's files to `target`, whole or not at all; False when it is banked already."""
+    if target.exists():
+        return False
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{cell.name}.", dir=target.parent))
+    try:
+        for source in (cell / name for name in CELL_FILES):
+            if source.exists():
+                shutil.copy2(source, staging / source.name)
+        staging.chmod(0o755)
+        staging.rename(target)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return True
 
 
 def bank_run(run_dir: Path, dest: Path) -> str:

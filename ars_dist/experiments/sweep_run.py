@@ -4,6 +4,7 @@ each followed by its evaluation; the baselines are evaluated once per scenario a
 from __future__ import annotations
 
 import json
+import shutil
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -12,20 +13,21 @@ from typing import Any
 
 import numpy as np
 
-from ars_dist.config import Config
+from ars_dist.config import Config, differences
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.sweep_dir import SweepDir
 from ars_dist.experiments.sweep_grid import Cell, Sweep
 from ars_dist.experiments.sweep_tables import write_tables
-from ars_dist.experiments.trainer import train
+from ars_dist.experiments.trainer import TrainState, train
 from ars_dist.pool.worker_pool import WorkerPool
-from ars_dist.store import provenance
+from ars_dist.store import checkpoints, provenance
 from ars_dist.store.run_files import (
     POLICY_BEST_FILE,
     POLICY_FILE,
     RunDir,
     RunFileError,
     atomic_write_bytes,
+    changed_inputs,
     json_text,
     load_policy,
 )
@@ -72,11 +74,8 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
         later = {label: o for label, o in (evaluate_in or {}).items() if label not in result.get("evaluated_in", {})}
         return _evaluate_later(pool, cell, cell_dir, result, later, controllers, baselines, lock) if later else result
     run_path = cell_dir / "run"
-    if run_path.exists():  # an interrupted cell: train it again from scratch (bit-identical anyway)
-        import shutil
-
-        shutil.rmtree(run_path)
     cell_dir.mkdir(parents=True, exist_ok=True)
+    run, state = _resumable(run_path, cell.config)
 
     def check(_row: dict[str, Any]) -> None:
         if stop is not None and stop.is_set():
@@ -84,8 +83,8 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
 
     check({})
     started = time.perf_counter()
-    run = RunDir.create(run_path, cell.config)
-    state = train(cell.config, pool, run, check)
+    resumed = {} if state is None else {"resumed_from_iteration": state.iteration}
+    state = train(cell.config, pool, run, check, state)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     chosen = {}
     if policy == "best" and state.best_eval is not None:
@@ -105,13 +104,33 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
                                              baselines, lock)}
             for label, overrides in evaluate_in.items()}
     result = {"cell": cell.cell_id, "values": cell.values, "config_sha256": cell.config.sha256(),
-              "split": split, "seeds": seeds, **chosen, "controllers": results, **extra,
+              "split": split, "seeds": seeds, **chosen, **resumed, "controllers": results, **extra,
               "learning_curve": run.learning_curve(),
               # per cell: a sweep resumed at a later commit keeps what made each cell
               "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}
     atomic_write_bytes(result_path, json_text(result, indent=1).encode())
     return result
+
+
+def _resumable(run_path: Path, config: Config) -> tuple[RunDir, TrainState | None]:
+    """An interrupted cell's run folder and the state of its newest intact checkpoint, when that checkpoint
+    was made with this cell's config and inputs: the cell continues from there (bit for bit, like
+    `train --resume`), so a cell longer than a machine's session can be banked and finished later. Otherwise
+    (no checkpoint, another config) the folder is removed and the cell trains from scratch."""
+    if run_path.exists():
+        try:
+            ckpt = checkpoints.latest(run_path)
+            usable = not differences(ckpt.config, config) and not changed_inputs(run_path, config)
+        except (checkpoints.CheckpointError, RunFileError):
+            usable = False
+        if usable:
+            run = RunDir.open(run_path)
+            run.remove_stale_temp_files()
+            run.truncate_metrics(ckpt.iteration)
+            return run, TrainState.from_checkpoint(ckpt)
+        shutil.rmtree(run_path)
+    return RunDir.create(run_path, config), None
 
 
 def _evaluate_later(pool: WorkerPool, cell: Cell, cell_dir: Path, result: dict[str, Any],

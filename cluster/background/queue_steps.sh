@@ -5,7 +5,8 @@
 # prefill NAME [SWEEP]   the cells published in results/NAME, or banked from an unfinished run in
 #                        cluster/background/banked/SWEEP (python -m tools.publish --bank), with their policy,
 #                        count as finished in $runs/SWEEP (default NAME), so a sweep resumed on a fresh
-#                        machine skips them
+#                        machine skips them; a cell banked cut (banked/SWEEP/cut/ID) becomes that cell's run
+#                        folder, which the sweep resumes from its checkpoint (unless this machine has its own)
 # The queue is its own session (setsid), and with the kernel's autogroup scheduling a session's nice value,
 # not its processes', sets its share against other sessions: nice -n 19 alone leaves a queue an equal share
 # beside a test run. Lower the whole session (Ray's workers included) so foreground work keeps the cores:
@@ -25,4 +26,10 @@ prefill() {
     [ -e "$dst/result.json" ] || [ ! -e "$cell/result.json" ] || [ ! -e "$cell/policy.npz" ] && continue
     mkdir -p "$dst/run" && cp -p "$cell/config.yaml" "$cell/policy.npz" "$dst/run/" && cp -p "$cell/result.json" "$dst/"
     for extra in policy_best.npz inputs.json; do [ -e "$cell/$extra" ] && cp -p "$cell/$extra" "$dst/run/"; done
+  done
+  for cut in cluster/background/banked/"$sweep"/cut/*/; do
+    [ -d "$cut" ] || continue
+    local dst="$runs/$sweep/cells/$(basename "$cut")"
+    [ -e "$dst/result.json" ] || [ -d "$dst/run/checkpoints" ] && continue
+    rm -rf "$dst/run" && mkdir -p "$dst" && cp -rp "${cut%/}" "$dst/run"
   done; return 0; }
