@@ -261,3 +261,12 @@ def test_the_implementations_table_counts_seeds_reaching_the_threshold(tmp_path:
     assert "Fisher's exact p = 1.00; final return, engine − it: +0 ± " in three[-1]
     assert rows[-2].startswith("Against the independent V2-t: ") and \
         rows[-1].startswith("Against the independent V2-t, actions clipped: equal reach rates, Fisher's exact p = 1.00")
+    # an engine sweep at another α than the first's (one tuned on the validation seeds) says which
+    tuned = tmp_path / "tuned"
+    (tuned / "cells" / "seed=0").mkdir(parents=True)
+    (tuned / "results.json").write_text((engine / "results.json").read_text())
+    (tuned / "cells" / "seed=0" / "config.yaml").write_text(
+        "ars: {step_size: 0.005}\nworkers: {env: 'gymnasium:Swimmer-v5'}\n")
+    rows = results_tables.implementations_table(engine, tuned).splitlines()
+    assert rows[3].startswith("| this engine at α = 0.005 (`ars-dist sweep`) | 2 | 1/2 ")
+    assert rows[-1].startswith("Against this engine at α = 0.005: equal reach rates")

@@ -543,15 +543,24 @@ def implementations_table(engine_dir: Path, *others: Path) -> str:
     per training seed, e.g. with `--clip`). Per run: how many seeds reach Mania et al.'s threshold (Wilson 95 %
     CI), episodes to it per seed, the final policy's test return over seeds (t CI); then against the first,
     Fisher's exact test of equal reach rates, the difference of the final returns (Welch) and P(first > other)."""
+    def engine_config(folder: Path) -> dict[str, Any]:
+        cell = _load(folder / "results.json")["cells"][0]["cell"]
+        return yaml.safe_load((folder / "cells" / cell / "config.yaml").read_text())
+
+    first_alpha = (engine_config(engine_dir).get("ars") or {}).get("step_size")
+
     def engine(folder: Path) -> tuple[str, str, list[int | None], list[float]]:
         cells = _load(folder / "results.json")["cells"]
-        config = yaml.safe_load((folder / "cells" / cells[0]["cell"] / "config.yaml").read_text())
+        config = engine_config(folder)
         raw = not (config.get("workers") or {}).get("clip_actions", True)
         v1 = not (config.get("ars") or {}).get("normalize", True)
         env_id = config["workers"]["env"].removeprefix("gymnasium:")
         threshold = MANIA_TABLE1[env_id.split("-")[0]][0]
         name = ("this engine, V1-t (`ars.normalize: false`)" if v1 else
                 "this engine, raw actions (`workers.clip_actions: false`)" if raw else "this engine (`ars-dist sweep`)")
+        alpha = (config.get("ars") or {}).get("step_size")
+        if alpha != first_alpha:  # e.g. an α tuned on the validation seeds, beside the paper's
+            name = name.replace("this engine", f"this engine at α = {alpha:g}", 1)
         return name, env_id, [episodes_to_threshold(c["learning_curve"], threshold) for c in cells], \
             [c["controllers"]["ars"]["return"] for c in cells]
 
