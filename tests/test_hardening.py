@@ -402,6 +402,40 @@ def test_sigterm_exits_143_and_the_run_resumes_to_the_same_theta(tmp_path: Path)
     assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(calm.stdout)["theta_sha256"]
 
 
+SIGTERM_SEEN_BY_A_THREAD = """
+import os, signal, sys, threading, time
+from ars_dist.pool import ray_session
+ray_session.handle_sigterm()
+seen, blocked = [], threading.Event()
+def rollouts():  # a sweep's thread: polls its actors, and must stop re-issuing the moment SIGTERM lands
+    blocked.wait()
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline and not ray_session.terminating():
+        time.sleep(0.01)
+    seen.append(ray_session.terminating())
+worker = threading.Thread(target=rollouts)
+worker.start()
+signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGTERM})  # the kernel hands it to another thread
+blocked.set()
+os.kill(os.getpid(), signal.SIGTERM)
+try:
+    worker.join()  # the main thread runs no Python meanwhile: its handler cannot have told anyone
+except ray_session.Terminated:  # the handler, once the join is over
+    pass
+print("seen" if seen == [True] else "missed", flush=True)
+"""
+
+
+def test_every_thread_knows_of_a_sigterm_before_the_main_threads_handler_runs() -> None:
+    """Python runs a signal's handler in the main thread, and only when that thread runs Python; a sweep's
+    thread that learns of the SIGTERM only from the handler re-issues its dead actors' tasks to a dying Ray,
+    whose core then ends the process with exit 1 (seen once in CI). Here the signal lands in another thread
+    while the main thread waits in a join: `terminating()` must still report it, from the rollout thread."""
+    proc = subprocess.run([sys.executable, "-c", SIGTERM_SEEN_BY_A_THREAD], capture_output=True, text=True,
+                          timeout=60, env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert (proc.returncode, proc.stdout.strip()) == (0, "seen"), proc.stderr
+
+
 @pytest.mark.slow
 def test_sigterm_to_the_whole_process_group_stops_a_sweep(tmp_path: Path) -> None:
     """`kill -TERM -- -PGID` (a batch scheduler's cancel, a shell's job control) reaches the driver, the Ray

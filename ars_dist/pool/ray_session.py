@@ -40,7 +40,43 @@ def handle_sigterm() -> Any:
     whose C++ core installs its own handler (a stack dump, exit 15) over ours."""
     if threading.current_thread() is not threading.main_thread():
         return signal.getsignal(signal.SIGTERM)
+    _watch_signals()
     return signal.signal(signal.SIGTERM, _raise_terminated)
+
+
+# Python runs a signal's handler in the main thread only, and only once that thread runs Python again:
+# when the kernel hands the signal to one of Ray's threads, or the main thread waits for the GIL, a sweep's
+# thread can see its actors die of the same SIGTERM first and re-issue their tasks to the dying raylet,
+# which ends the process in Ray's core (_Exit(1), no message) instead of with 143. Python's C-level handler
+# writes the signal's number to the wakeup fd at once, from whatever thread it lands in; `terminating()`
+# reads it, so every thread knows the moment the signal arrives.
+_wakeup_read: int | None = None
+
+
+def _watch_signals() -> None:
+    global _wakeup_read
+    if _wakeup_read is not None:
+        return
+    read, write = os.pipe2(os.O_NONBLOCK | os.O_CLOEXEC)
+    previous = signal.set_wakeup_fd(write, warn_on_full_buffer=False)
+    if previous != -1:  # someone else's (an asyncio loop's): theirs stays, the handler alone tells us
+        signal.set_wakeup_fd(previous)
+        os.close(read)
+        os.close(write)
+        return
+    _wakeup_read = read
+
+
+def terminating() -> bool:
+    """A SIGTERM has reached this process (its handler may not have run yet); safe from any thread."""
+    if not TERMINATING.is_set() and _wakeup_read is not None:
+        try:
+            landed = os.read(_wakeup_read, 4096)
+        except (BlockingIOError, OSError):
+            landed = b""
+        if signal.SIGTERM in landed:  # other signals' bytes (SIGINT) are left to their own handlers
+            TERMINATING.set()
+    return TERMINATING.is_set()
 
 
 class ClusterUnreachable(BadInput):

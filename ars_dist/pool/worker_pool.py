@@ -163,7 +163,7 @@ class _Dispatch:
             self.stats.node_ids.add(answer.node_id)
 
     def fail(self, slot: _Slot, entry: _InFlight, err: BaseException) -> None:
-        if ray_session.TERMINATING.is_set():  # the actor died of the same SIGTERM as the driver: stop here
+        if ray_session.terminating():  # the actor died of the same SIGTERM as the driver: stop here
             raise ray_session.Terminated()
         with self.pool._lock:
             if entry.generation == slot.health.generation:  # one death fails all it ran: count it once
@@ -269,7 +269,7 @@ class WorkerPool:
             # Checked every poll, not only when a task fails: a SIGTERM sent to the whole process group
             # can take Ray's daemons down before they report the actors' deaths, and a thread of a sweep
             # would otherwise poll the lost tasks until Ray's core gives up on its GCS (exit 1, a minute on).
-            if ray_session.TERMINATING.is_set():
+            if ray_session.terminating():
                 raise ray_session.Terminated()
             for health in self._health:
                 self._check_ping(health)
