@@ -75,6 +75,13 @@ def test_a_run_stops_at_the_evaluation_that_reaches_stop_at(tmp_path: Path, caps
     # or EvoTorch at another learning rate: its run is refused by name (the engine's is kept)
     assert peers.main([*args, "--evotorch-lr", "0.5"]) == 2
     assert "evotorch/seed=0.json: ran with other settings" in capsys.readouterr().err
+    # or a file from before EvoTorch's resets were seeded: refused by name, not kept beside seeded runs
+    seeded = (tmp_path / "out" / "evotorch" / "seed=0.json").read_bytes()
+    unseeded = {k: v for k, v in evotorch.items() if k != "env_resets"}
+    (tmp_path / "out" / "evotorch" / "seed=0.json").write_text(json.dumps(unseeded))
+    assert peers.main(args) == 2
+    assert "evotorch/seed=0.json: ran before EvoTorch's env resets were seeded" in capsys.readouterr().err
+    (tmp_path / "out" / "evotorch" / "seed=0.json").write_bytes(seeded)
     # a run recorded from another clone (its config at another path) is the same task: kept, nothing rerun
     done = tmp_path / "out" / "engine" / "seed=0.json"
     doc = json.loads(done.read_text())

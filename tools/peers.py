@@ -446,6 +446,10 @@ def main(argv: list[str] | None = None) -> int:
                     print(f"{path}: ran with other settings ({recorded.get('settings')}, not {given}); "
                           "use another --out", file=sys.stderr)
                     return 2
+                if impl == "evotorch" and recorded.get("env_resets") != "seeded":  # not repeatable, not kept
+                    print(f"{path}: ran before EvoTorch's env resets were seeded (no env_resets: seeded); "
+                          "use another --out", file=sys.stderr)
+                    return 2
                 continue
             path.parent.mkdir(parents=True, exist_ok=True)
             with tempfile.NamedTemporaryFile(suffix=".json", delete=False) as tmp:
