@@ -616,3 +616,10 @@ def test_a_results_folder_without_its_policy_fails_the_check(tmp_path: Path) -> 
     (run / "eval.json").write_text(json.dumps({"controllers": {"ppo": {}, "glosa": {}}, "provenance": {"command": [
         "ars-dist", "eval", "configs/quickstart.yaml", "--policy", "ppo=results/e/ppo.npz", "--controllers", "ppo"]}}))
     assert missing_policies(tmp_path) == {"results/e": ["results/e/ppo.npz"]}
+
+
+def test_a_mean_that_rounds_to_zero_is_printed_without_a_sign() -> None:
+    """EvoTorch's one HalfCheetah run at the shared α ends at −0.4: "0" in the table, not "-0"."""
+    assert results_tables._pm({"mean": -0.4}, 0) == "0"
+    assert results_tables._pm({"mean": -0.004, "ci95": 1.0}) == "0.00 ± 1.00"
+    assert results_tables._pm({"mean": -0.6}, 0) == "-1" and results_tables._pm({"mean": -12.5}, 1) == "-12.5"

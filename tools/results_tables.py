@@ -30,7 +30,9 @@ def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
     if not st or st.get("mean") is None:
         return "–"
     ci = st.get("ci95")
-    return f"{st['mean']:.{digits}f}" + ("" if ci is None else f" ± {ci:.{digits}f}")
+    mean = f"{st['mean']:.{digits}f}"
+    mean = mean[1:] if mean.startswith("-") and not mean.strip("-0.") else mean  # −0.4 rounds to 0, not "-0"
+    return mean + ("" if ci is None else f" ± {ci:.{digits}f}")
 
 
 def _load(path: Path) -> dict[str, Any]:
