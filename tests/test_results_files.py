@@ -623,3 +623,30 @@ def test_a_mean_that_rounds_to_zero_is_printed_without_a_sign() -> None:
     assert results_tables._pm({"mean": -0.4}, 0) == "0"
     assert results_tables._pm({"mean": -0.004, "ci95": 1.0}) == "0.00 ± 1.00"
     assert results_tables._pm({"mean": -0.6}, 0) == "-1" and results_tables._pm({"mean": -12.5}, 1) == "-12.5"
+
+
+def test_the_tuned_alpha_swimmer_prose_says_what_its_files_hold() -> None:
+    """README and docs/gymnasium.md quote the Swimmer sweep at the tuned α against the one at the paper's α:
+    seeds reaching 325, the median episodes to it, the final returns and their Welch difference."""
+    from ars_dist.experiments import evaluation, seed_stats
+
+    def sweep(name: str) -> tuple[list[int | None], list[float]]:
+        cells = json.loads((REPO / "results" / name / "swimmer" / "results.json").read_text())["cells"]
+        return ([results_tables.episodes_to_threshold(c["learning_curve"], 325) for c in cells],
+                [c["controllers"]["ars"]["return"] for c in cells])
+
+    (tuned, tuned_final), (paper, paper_final) = sweep("mania_tuned_alpha"), sweep("mania")
+    k, k0 = sum(e is not None for e in tuned), sum(e is not None for e in paper)
+    median = f"{float(np.median([e for e in tuned if e is not None])):.0f}"
+    readme = " ".join((REPO / "README.md").read_text().split())
+    assert (f"the engine reaches 325 on {k} of {len(tuned)} training seeds, at a median of {median} episodes "
+            f"(paper: 427), against {k0} of {len(paper)} at 0.02") in readme
+    docs = " ".join((REPO / "docs" / "gymnasium.md").read_text().split())
+    mine, theirs = evaluation.spread(tuned_final), evaluation.spread(paper_final)
+    diff = seed_stats.welch(paper_final, tuned_final)
+    assert (f"it reaches 325 on {k} of {len(tuned)} seeds (Wilson "
+            f"{seed_stats.wilson(k, len(tuned))[0]:.2f}–{seed_stats.wilson(k, len(tuned))[1]:.2f}), at a median of "
+            f"{median} episodes") in docs
+    assert (f"ends at {mine['mean']:.0f} ± {mine['ci95']:.0f} against {theirs['mean']:.0f} ± {theirs['ci95']:.0f} "
+            f"at α = 0.02 (a difference of −{-diff['mean']:.0f} ± {diff['ci95']:.0f}, Welch") in docs
+    assert f"the same ten seeds reach it {k} times in {len(tuned)}" in docs
