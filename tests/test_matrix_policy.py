@@ -257,3 +257,27 @@ def test_trust_rule_for_gymnasium_ids() -> None:
     with pytest.raises(BadInput, match="names workers.env 'gymnasium:some_pkg:Env-v0', which is not built"):
         check_trusted(foreign, Path("run"), [], trust=False)
     check_trusted(foreign, Path("run"), [], trust=True)  # --trust lets it through
+
+
+def test_a_matrix_run_resumes_from_the_command_line(tmp_path: Path) -> None:
+    """`ars-dist train --resume` of a run with θ of shape m × p (every MuJoCo task): it used to compare the
+    checkpoint's m with the env's p and refuse ("θ of 2 values but this config's env observes 3")."""
+    import yaml
+
+    config = tmp_path / "lqr.yaml"
+    config.write_text(yaml.safe_dump(Config().replace(**(LQR | {"ars.iterations": 2, "checkpoint.every": 2}))
+                                     .to_dict()))
+    whole = run_cli("train", str(config), "--set", "ars.iterations=4", "--out", str(tmp_path / "whole"),
+                    "--workers", "1")
+    half = run_cli("train", str(config), "--out", str(tmp_path / "half"), "--workers", "1")
+    assert whole.returncode == 0 and half.returncode == 0, whole.stderr + half.stderr
+    resumed = run_cli("train", "--resume", str(tmp_path / "half"), "--set", "ars.iterations=4", "--force",
+                      "--workers", "1")
+    assert resumed.returncode == 0, resumed.stderr
+    assert "resuming" in resumed.stderr and "(iteration 2;" in resumed.stderr
+    assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(whole.stdout)["theta_sha256"]
+    toy = "workers.env=ars_workers.examples.toy_env:make"  # an env observing 4 values
+    other = run_cli("train", "--resume", str(tmp_path / "half"), "--set", toy, "--set", "ars.iterations=6", "--force",
+                    "--workers", "1")
+    assert other.returncode == 2 and ("has θ for 3 observations but this config's env observes 4"
+                                      in other.stderr), other.stderr

@@ -111,9 +111,9 @@ def start(plan: TrainPlan, pool: WorkerPool, progress: Callable[[dict[str, Any]]
     else:
         state = TrainState.from_checkpoint(plan.checkpoint)
         dim = len(pool.observation_names_for(plan.config))
-        if state.theta.shape[0] != dim:  # before anything in the run is rewritten
-            raise BadInput(f"checkpoint {plan.checkpoint.path} has θ of {state.theta.shape[0]} values but this "
-                           f"config's env observes {dim}")
+        if state.theta.shape[-1] != dim:  # before anything in the run is rewritten; θ is p or m × p
+            raise BadInput(f"checkpoint {plan.checkpoint.path} has θ for {state.theta.shape[-1]} observations but "
+                           f"this config's env observes {dim}")
         run = run_files.RunDir.open(plan.out)
         run.remove_stale_temp_files()
         dropped = run.truncate_metrics(state.iteration)
