@@ -313,3 +313,6 @@ def test_an_interrupted_sweep_cell_resumes_from_its_checkpoint_to_the_uninterrup
     assert ([(p["iteration"], p["episodes"]) for p in resumed["learning_curve"]]
             == [(p["iteration"], p["episodes"]) for p in whole["learning_curve"]])
     assert "resumed_from_iteration" not in fresh and fresh["controllers"] == whole["controllers"]
+    rows = [json.loads(line) for line in (run / "metrics.jsonl").open()]  # both sessions' iterations
+    assert resumed["learning_curve"][-1]["train_wall_s"] == pytest.approx(sum(r["wall_s"] for r in rows), abs=1e-3)
+    assert resumed["learning_curve"][-1]["elapsed_s"] < resumed["learning_curve"][-1]["train_wall_s"]

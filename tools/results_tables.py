@@ -529,7 +529,10 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
             env_id += f" (each seed stops at {config['eval']['stop_at']:g})"
         reached = [episodes_to_threshold(c["learning_curve"], threshold) for c in cells]
         finals = evaluation.spread([c["controllers"]["ars"]["return"] for c in cells])
-        walls = [c["learning_curve"][-1]["elapsed_s"] for c in cells if c["learning_curve"]]
+        # a cell resumed from its checkpoint: its iterations' walls over every session (elapsed_s is the last
+        # session's); cells from before the curve kept that sum ran in one session, where the two agree
+        walls = [c["learning_curve"][-1].get("train_wall_s", c["learning_curve"][-1]["elapsed_s"])
+                 for c in cells if c["learning_curve"]]
         trained = max(c["learning_curve"][-1]["episodes"] for c in cells if c["learning_curve"])
         per_seed = ", ".join("–" if r is None else str(r) for r in reached)
         k = sum(r is not None for r in reached)

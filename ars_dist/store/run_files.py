@@ -248,10 +248,12 @@ class RunDir:
     def learning_curve(self) -> list[dict[str, Any]]:
         """The evaluations during training: per evaluated iteration the training rollouts and decision
         steps so far, the wall-clock so far and the validation return (what Fig. 4/5 and Mania et al.'s
-        "episodes to reach a threshold" read); with eval.at_start, iteration 0's evaluation first."""
+        "episodes to reach a threshold" read); with eval.at_start, iteration 0's evaluation first.
+        `elapsed_s` is the session's (it restarts when a run is resumed); `train_wall_s` sums every
+        iteration's wall, across the sessions of a resumed run."""
         start = self.path / START_EVAL_FILE
         curve: list[dict[str, Any]] = [json.loads(start.read_text())] if start.exists() else []
-        rollouts, steps = 0, 0
+        rollouts, steps, wall = 0, 0, 0.0
         path = self.path / METRICS_FILE
         for line in path.read_text(errors="replace").splitlines() if path.exists() else []:
             try:
@@ -262,9 +264,11 @@ class RunDir:
                 continue
             rollouts += int(row.get("rollouts") or 0)
             steps += int(row.get("decision_steps") or 0)
+            wall += float(row.get("wall_s") or 0.0)
             if row.get("eval_return") is not None:
                 curve.append({"iteration": row["iteration"], "episodes": rollouts, "env_steps": steps,
-                              "elapsed_s": row.get("elapsed_s"), "eval_return": row["eval_return"]})
+                              "elapsed_s": row.get("elapsed_s"), "train_wall_s": round(wall, 3),
+                              "eval_return": row["eval_return"]})
         return curve
 
     def save_start_evaluation(self, eval_return: float) -> None:
