@@ -16,7 +16,8 @@
 # Publish from the main checkout: python -m tools.publish RUNS/mania_TASK results/mania/TASK, and copy
 # RUNS/reference_ars/swimmer/seed=*.json to results/reference_ars/swimmer/, RUNS/peers/TASK/* to
 # results/peers/TASK/ (TASK: swimmer, halfcheetah, swimmer_evotorch, halfcheetah_evotorch).
-# A machine that ends with its session: before it does, bank each unfinished sweep's finished cells from the
+# A machine that ends with its session: before it does, bank each unfinished sweep's finished cells, and its
+# cells cut mid-training with their newest checkpoint (an Ant seed takes longer than a session), from the
 # main checkout (python -m tools.publish --bank RUNS/SWEEP cluster/background/banked/SWEEP) and the finished
 # peers runs (cp -p RUNS/peers/TASK/IMPL/seed=N.json cluster/background/banked/peers/TASK/IMPL/), and commit; the
 # next run prefills them. Peers runs are a speed comparison and sessions' machines have differed up to 3x per
@@ -96,7 +97,8 @@ step sweep-mania_swimmer_alpha ars-dist sweep configs/sweeps/mania_swimmer_alpha
 prefill mania_tuned_alpha/swimmer mania_swimmer_tuned_alpha
 step sweep-mania_swimmer_tuned_alpha ars-dist sweep configs/sweeps/mania_swimmer_tuned_alpha.yaml \
   --out "$runs/mania_swimmer_tuned_alpha"
-humanoid 0
+# Table 1's Ant before Humanoid's CPU record: a cut Ant cell resumes from its banked checkpoint
 prefill mania/ant mania_ant
 step sweep-mania_ant ars-dist sweep configs/sweeps/mania_ant.yaml --out "$runs/mania_ant"
+humanoid 0
 humanoid 1
