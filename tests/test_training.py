@@ -316,3 +316,4 @@ def test_an_interrupted_sweep_cell_resumes_from_its_checkpoint_to_the_uninterrup
     rows = [json.loads(line) for line in (run / "metrics.jsonl").open()]  # both sessions' iterations
     assert resumed["learning_curve"][-1]["train_wall_s"] == pytest.approx(sum(r["wall_s"] for r in rows), abs=1e-3)
     assert resumed["learning_curve"][-1]["elapsed_s"] < resumed["learning_curve"][-1]["train_wall_s"]
+    assert resumed["provenance"]["wall_s"] > sum(r["wall_s"] for r in rows)  # all three iterations, and the test

@@ -84,6 +84,8 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     check({})
     started = time.perf_counter()
     resumed = {} if state is None else {"resumed_from_iteration": state.iteration}
+    # a resumed cell's wall counts the iterations its earlier sessions ran too (their metrics rows)
+    earlier_wall = 0.0 if state is None else sum(float(row.get("wall_s") or 0.0) for row in run.metrics_rows())
     state = train(cell.config, pool, run, check, state)
     seeds = evaluation.split_seeds(cell.config, split, cell.config.eval.episodes)
     chosen = {}
@@ -107,7 +109,8 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
               "split": split, "seeds": seeds, **chosen, **resumed, "controllers": results, **extra,
               "learning_curve": run.learning_curve(),
               # per cell: a sweep resumed at a later commit keeps what made each cell
-              "provenance": provenance.collect(provenance.command_line(), time.perf_counter() - started,
+              "provenance": provenance.collect(provenance.command_line(),
+                                               earlier_wall + time.perf_counter() - started,
                                                {cell.cell_id: cell.config.sha256()})}
     atomic_write_bytes(result_path, json_text(result, indent=1).encode())
     return result

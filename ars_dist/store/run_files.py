@@ -245,6 +245,19 @@ class RunDir:
         atomic_write_bytes(path, "".join(k + "\n" for k in kept).encode())
         return dropped
 
+    def metrics_rows(self) -> list[dict[str, Any]]:
+        """metrics.jsonl's rows (a line cut by a crash skipped)."""
+        path = self.path / METRICS_FILE
+        rows = []
+        for line in path.read_text(errors="replace").splitlines() if path.exists() else []:
+            try:
+                row = json.loads(line)
+            except ValueError:
+                continue
+            if isinstance(row, dict):
+                rows.append(row)
+        return rows
+
     def learning_curve(self) -> list[dict[str, Any]]:
         """The evaluations during training: per evaluated iteration the training rollouts and decision
         steps so far, the wall-clock so far and the validation return (what Fig. 4/5 and Mania et al.'s
@@ -254,14 +267,7 @@ class RunDir:
         start = self.path / START_EVAL_FILE
         curve: list[dict[str, Any]] = [json.loads(start.read_text())] if start.exists() else []
         rollouts, steps, wall = 0, 0, 0.0
-        path = self.path / METRICS_FILE
-        for line in path.read_text(errors="replace").splitlines() if path.exists() else []:
-            try:
-                row = json.loads(line)
-            except ValueError:  # a line cut by a crash
-                continue
-            if not isinstance(row, dict):
-                continue
+        for row in self.metrics_rows():
             rollouts += int(row.get("rollouts") or 0)
             steps += int(row.get("decision_steps") or 0)
             wall += float(row.get("wall_s") or 0.0)
