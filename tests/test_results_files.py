@@ -640,7 +640,7 @@ def test_the_tuned_alpha_swimmer_prose_says_what_its_files_hold() -> None:
     median = f"{float(np.median([e for e in tuned if e is not None])):.0f}"
     readme = " ".join((REPO / "README.md").read_text().split())
     assert (f"the engine reaches 325 on {k} of {len(tuned)} training seeds, at a median of {median} episodes "
-            f"(paper: 427), against {k0} of {len(paper)} at 0.02") in readme
+            f"(paper: 427 on average), against {k0} of {len(paper)} at 0.02") in readme
     docs = " ".join((REPO / "docs" / "gymnasium.md").read_text().split())
     mine, theirs = evaluation.spread(tuned_final), evaluation.spread(paper_final)
     diff = seed_stats.welch(paper_final, tuned_final)
