@@ -276,8 +276,10 @@ def test_a_matrix_run_resumes_from_the_command_line(tmp_path: Path) -> None:
     assert resumed.returncode == 0, resumed.stderr
     assert "resuming" in resumed.stderr and "(iteration 2;" in resumed.stderr
     assert json.loads(resumed.stdout)["theta_sha256"] == json.loads(whole.stdout)["theta_sha256"]
+    rows = (tmp_path / "half" / "metrics.jsonl").read_bytes()
     toy = "workers.env=ars_workers.examples.toy_env:make"  # an env observing 4 values
     other = run_cli("train", "--resume", str(tmp_path / "half"), "--set", toy, "--set", "ars.iterations=6", "--force",
                     "--workers", "1")
     assert other.returncode == 2 and ("has θ for 3 observations but this config's env observes 4"
                                       in other.stderr), other.stderr
+    assert (tmp_path / "half" / "metrics.jsonl").read_bytes() == rows  # refused before anything is rewritten

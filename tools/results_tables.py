@@ -31,7 +31,7 @@ def _pm(st: dict[str, Any] | None, digits: int = 2) -> str:
         return "–"
     ci = st.get("ci95")
     mean = f"{st['mean']:.{digits}f}"
-    mean = mean[1:] if mean.startswith("-") and not mean.strip("-0.") else mean  # −0.4 rounds to 0, not "-0"
+    mean = mean.lstrip("-") if float(mean) == 0 else mean  # −0.4 rounds to 0: "0", not "-0"
     return mean + ("" if ci is None else f" ± {ci:.{digits}f}")
 
 
@@ -530,7 +530,8 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
         reached = [episodes_to_threshold(c["learning_curve"], threshold) for c in cells]
         finals = evaluation.spread([c["controllers"]["ars"]["return"] for c in cells])
         # a cell resumed from its checkpoint: its iterations' walls over every session (elapsed_s is the last
-        # session's); cells from before the curve kept that sum ran in one session, where the two agree
+        # session's); cells from before the curve kept that sum ran in one session, where elapsed_s is the same
+        # sum plus the session's few seconds of start-up
         walls = [c["learning_curve"][-1].get("train_wall_s", c["learning_curve"][-1]["elapsed_s"])
                  for c in cells if c["learning_curve"]]
         trained = max(c["learning_curve"][-1]["episodes"] for c in cells if c["learning_curve"])
