@@ -64,3 +64,48 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path: Path, capsys: pytest.Capture
         cpu_record.main(["--summary", str(log), "--metrics", str(metrics)])
     err = capsys.readouterr().err.strip().splitlines()
     assert stop.value.code == 2 and f"{log} or {metrics}: not a CPU log and a metrics.jsonl" in err[-1]
+
+
+def _hand_run(tmp_path: Path) -> tuple[Path, Path]:
+    """Two iterations of 10 episodes each (20 and 30 steps long), 3 and 5 CPU-s, evaluated at the second."""
+    run = tmp_path / "run"
+    run.mkdir()
+    rows = [{"iteration": 1, "rollouts": 10, "decision_steps": 200, "eval_return": None},
+            {"iteration": 2, "rollouts": 10, "decision_steps": 300, "eval_return": 42.04}]
+    (run / "metrics.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    log = tmp_path / "cpu.jsonl"
+    log.write_text("".join(json.dumps({"segment": 1, "iteration": i, "cpu_s": c, "wall_s": 2 * c}) + "\n"
+                           for i, c in ((1, 3.0), (2, 5.0))))
+    return run / "metrics.jsonl", log
+
+
+def test_the_projection_adds_the_remaining_episodes_at_the_measured_cpu_per_step(tmp_path: Path) -> None:
+    metrics, log = _hand_run(tmp_path)
+    out = cpu_record.summary(log, metrics, target=100.0, cpus=2, project_episodes=620, max_steps=50, tail=1)
+    # 8 CPU-s over 500 steps: 16 ms a step; 600 episodes left, 30 steps (the last iteration's) or 50 each
+    assert out["curve"] == [{"iteration": 2, "episodes": 20, "eval_return": 42.0}]
+    proj = out["projection"]
+    assert (proj["episodes_done"], proj["env_steps_done"], proj["cpu_ms_per_env_step"], proj["episode_steps_now"]) \
+        == (20, 500, 16.0, 30.0)
+    assert (proj["cpu_minutes_low"], proj["cpu_minutes_high"]) == (round((8 + 600 * 30 * 0.016) / 60),
+                                                                   round((8 + 600 * 50 * 0.016) / 60))
+    assert proj["wall_hours_high"] == round(2 * (8 + 600 * 50 * 0.016) / 3600, 1)  # wall ran at 2 s per CPU-s
+
+
+def test_a_published_record_renders_its_row(tmp_path: Path) -> None:
+    from ars_dist import config as config_file
+    from tools import results_tables
+
+    metrics, log = _hand_run(tmp_path)
+    config = Path(__file__).resolve().parents[1] / "configs" / "mujoco" / "humanoid.yaml"
+    (metrics.parent / "config.yaml").write_text(config.read_text())
+    dest = tmp_path / "results" / "seed=3"
+    assert cpu_record.main(["--summary", str(log), "--metrics", str(metrics), "--target", "100", "--cpus", "2",
+                            "--project-episodes", "620", "--max-steps", "50", "--publish", str(dest)]) == 0
+    assert sorted(p.name for p in dest.iterdir()) == ["config.yaml", "cpu.jsonl", "metrics.jsonl", "provenance.json",
+                                                      "summary.json"]
+    prov = json.loads((dest / "provenance.json").read_text())
+    assert prov["config_sha256"] == {"humanoid": config_file.load(config).sha256()} and prov["wall_s"] == 16.0
+    row = results_tables.cpu_record_table(dest.parent).splitlines()[-1]
+    # tail 5 (the default) averages both iterations: 500 steps over 20 episodes; (8 + 600 × 25 or 50 × 0.016) / 60
+    assert row == "| 3 | 2 (20) | 42 → 42 (42) | – | 0 (0.0, 1) | 16.0 | 25.0 | 4–8 at 620 episodes |"

@@ -22,8 +22,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -87,9 +89,11 @@ def record(cmd: list[str], metrics: Path, log: Path, every_s: float = 1.0) -> in
     return proc.returncode
 
 
-def summary(log: Path, metrics: Path, target: float | None, cpus: int) -> dict[str, Any]:
+def summary(log: Path, metrics: Path, target: float | None, cpus: int, project_episodes: int | None = None,
+            max_steps: int = 1000, tail: int = 5) -> dict[str, Any]:
     """CPU and wall seconds to each counted iteration (the last record of each), to the first evaluation
-    reaching `target`, and what re-done or lost iterations cost."""
+    reaching `target`, and what re-done or lost iterations cost; with `project_episodes`, what the run would
+    cost if it reached `target` after that many training episodes (`projection`)."""
     records = [json.loads(line) for line in log.read_text().splitlines()]
     rows = _rows(metrics)
     last: dict[int, dict[str, Any]] = {}
@@ -111,7 +115,66 @@ def summary(log: Path, metrics: Path, target: float | None, cpus: int) -> dict[s
         out |= {"cpu_minutes_to_target": round(sum(r["cpu_s"] for r in upto) / 60, 1),
                 "wall_minutes_to_target": round(sum(r["wall_s"] for r in upto) / 60, 1),
                 "wall_x_cpus_minutes_to_target": round(cpus * sum(r["wall_s"] for r in upto) / 60, 1)}
+    counted = [row for row in rows if row["iteration"] in last]
+    out["curve"] = [{"iteration": row["iteration"], "episodes": sum(r.get("rollouts", 0) for r in counted[:i + 1]),
+                     "eval_return": round(row["eval_return"], 1)}
+                    for i, row in enumerate(counted) if row.get("eval_return") is not None]
+    if project_episodes is not None:
+        out["projection"] = projection(counted, cpu, wall, project_episodes, max_steps, tail)
     return out
+
+
+def projection(rows: list[dict[str, Any]], cpu_s: float, wall_s: float, episodes: int, max_steps: int,
+               tail: int = 5) -> dict[str, Any]:
+    """CPU-minutes to a target a run has not reached, if it reached it after `episodes` training episodes (a
+    published count, e.g. Mania et al.'s median): the measured CPU so far plus the remaining episodes at the
+    measured CPU per env step, with episodes as long as the last `tail` iterations' (low: an episode's length
+    grows as the policy learns) or every one `max_steps` long (high: the longest an episode can be). The CPU
+    per env step is the whole tree's (evaluations, start-up, Ray) over the training steps, so it errs high."""
+    done = sum(row["rollouts"] for row in rows)
+    steps = sum(row["decision_steps"] for row in rows)
+    recent = rows[-tail:]
+    length = sum(row["decision_steps"] for row in recent) / sum(row["rollouts"] for row in recent)
+    per_step, left = cpu_s / steps, max(0, episodes - done)
+    low, high = cpu_s + left * length * per_step, cpu_s + left * max_steps * per_step
+    return {"episodes": episodes, "episodes_done": done, "env_steps_done": steps,
+            "cpu_ms_per_env_step": round(1000 * per_step, 3), "episode_steps_now": round(length, 1),
+            "max_steps": max_steps, "cpu_minutes_low": round(low / 60), "cpu_minutes_high": round(high / 60),
+            # wall on this machine at the measured CPU per wall second (a pool shared with other runs: slower)
+            "wall_hours_low": round(low * wall_s / cpu_s / 3600, 1),
+            "wall_hours_high": round(high * wall_s / cpu_s / 3600, 1)}
+
+
+def publish(log: Path, metrics: Path, dest: Path, target: float | None, cpus: int, project_episodes: int | None,
+            max_steps: int) -> dict[str, Any]:
+    """A CPU record as a results folder, all or nothing: the run's config, metrics and newest policy, the CPU
+    log, the summary and provenance (the command, the counted wall, this checkout's commit: the log does not
+    say which commit each segment ran)."""
+    from ars_dist import config as config_file
+    from ars_dist.store import provenance
+    from tools.publish import _swap_in
+
+    run = metrics.parent
+    doc = summary(log, metrics, target, cpus, project_episodes, max_steps)
+    config = config_file.load(run / "config.yaml")
+    dest.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{dest.name}.", dir=dest.parent))
+    try:
+        for name in ("config.yaml", "metrics.jsonl", "policy.npz", "policy_best.npz"):
+            if (run / name).is_file():
+                shutil.copy2(run / name, staging / name)
+        shutil.copy2(log, staging / "cpu.jsonl")
+        (staging / "summary.json").write_text(json.dumps(doc, indent=1) + "\n")
+        prov = provenance.collect(["python", "-m", "tools.cpu_record", *sys.argv[1:]], doc["wall_s"],
+                                  {config.name: config.sha256()})
+        prov["note"] = ("wall_s sums the counted iterations' wall over every segment; commit is the publishing "
+                        "checkout's (cpu.jsonl does not record each segment's)")
+        (staging / provenance.FILE).write_text(json.dumps(prov, indent=1) + "\n")
+        _swap_in(staging, dest)
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    return doc
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -124,6 +187,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--summary", type=Path, help="a CPU log to summarise")
     p.add_argument("--target", type=float, help="with --summary: the return whose first evaluation counts")
     p.add_argument("--cpus", type=int, default=os.cpu_count(), help="with --summary: the CPUs it ran on")
+    p.add_argument("--project-episodes", type=int,
+                   help="with --summary: the CPU-minutes if the target were reached after this many episodes")
+    p.add_argument("--max-steps", type=int, default=1000, help="with --project-episodes: an episode's longest")
+    p.add_argument("--publish", type=Path, help="with --summary: write the record to this results folder")
     args = p.parse_args(own)
     if args.summary is not None:
         for flag, path in (("--summary", args.summary), ("--metrics", args.metrics)):
@@ -133,8 +200,14 @@ def main(argv: list[str] | None = None) -> int:
         p.error("give --log FILE -- CMD … (or --summary FILE)")
     log = args.summary if args.summary is not None else args.log
     try:
+        if args.summary is not None and args.publish is not None:
+            publish(args.summary, args.metrics, args.publish, args.target, args.cpus, args.project_episodes,
+                    args.max_steps)
+            print(f"published {args.publish}")
+            return 0
         if args.summary is not None:
-            print(json.dumps(summary(args.summary, args.metrics, args.target, args.cpus)))
+            print(json.dumps(summary(args.summary, args.metrics, args.target, args.cpus, args.project_episodes,
+                                     args.max_steps)))
             return 0
         args.log.parent.mkdir(parents=True, exist_ok=True)
         return record(cmd, args.metrics, args.log)

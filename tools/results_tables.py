@@ -543,6 +543,41 @@ def mania_table(folder: Path, paper: dict[str, tuple[float, int]] = MANIA_TABLE1
     return "\n".join(lines)
 
 
+# CPU-minutes to Humanoid-v1 6000: Mania et al. (2018) a median 21 minutes on 48 CPUs, OpenAI's ES 10 minutes
+# on 1440 CPUs (wall × CPUs, as they count them)
+CPU_MINUTES_TO_6000 = {"ARS, Mania et al.": 21 * 48, "ES, Salimans et al.": 10 * 1440}
+
+
+def cpu_record_table(folder: Path) -> str:
+    """tools/cpu_record records (`folder/seed=N/summary.json`): per training seed, how far it got, its measured
+    CPU, and, for a seed short of the target, the CPU-minutes if it reached it after the projection's episodes."""
+    docs = sorted(((int(d.name[5:]), _load(d / "summary.json")) for d in folder.glob("seed=*")
+                   if (d / "summary.json").is_file()), key=lambda pair: pair[0])
+    if not docs:
+        raise ValueError(f"{folder}: no seed=N/summary.json")
+    theirs = ", ".join(f"{name} {minutes}" for name, minutes in CPU_MINUTES_TO_6000.items())
+    lines = ["| training seed | iterations (episodes) | validation return: first → last (best) | reached target "
+             "| CPU-minutes (wall h, segments) | CPU-ms per env step | steps per episode now "
+             f"| CPU-minutes to target at the paper's episodes (projection; {theirs}) |",
+             "|---:|---:|---|---:|---:|---:|---:|---:|"]
+    for seed, doc in docs:
+        returns = [p["eval_return"] for p in doc["curve"]]
+        proj = doc.get("projection") or {}
+        reached = "–" if doc["target_iteration"] is None else f"it. {doc['target_iteration']}"
+        measured = doc.get("cpu_minutes_to_target", round(doc["cpu_s"] / 60, 1))
+        if doc["target_iteration"] is not None:
+            ahead = "measured"
+        elif proj:
+            ahead = f"{proj['cpu_minutes_low']}–{proj['cpu_minutes_high']} at {proj['episodes']} episodes"
+        else:
+            ahead = "–"
+        lines.append(f"| {seed} | {doc['iterations']} ({proj.get('episodes_done', '–')}) | {returns[0]:.0f} → "
+                     f"{returns[-1]:.0f} ({max(returns):.0f}) | {reached} | {measured:.0f} "
+                     f"({doc['wall_s'] / 3600:.1f}, {doc['segments']}) | {proj.get('cpu_ms_per_env_step', '–')} | "
+                     f"{proj.get('episode_steps_now', '–')} | {ahead} |")
+    return "\n".join(lines)
+
+
 def implementations_table(engine_dir: Path, *others: Path) -> str:
     """This engine's V2-t (a sweep over training seeds) against other runs of the same task and budget: more
     engine sweeps (e.g. with `workers.clip_actions: false`) and tools/reference_ars folders (one `seed=N.json`
@@ -1096,7 +1131,7 @@ KINDS: dict[str, Callable[..., str]] = {
          "drl_beside": drl_beside_table,
          "implementations": implementations_table, "peers": peers_table, "peers_tuning": peers_tuning_table,
          "signal_prediction": signal_prediction_table, "actuation": actuation_table, "meter": meter_table,
-         "windows": windows_table}
+         "windows": windows_table, "cpu_record": cpu_record_table}
 
 
 def render(kind: str, path: str, root: Path) -> str:
