@@ -106,6 +106,7 @@ def test_a_published_record_renders_its_row(tmp_path: Path) -> None:
                                                       "summary.json"]
     prov = json.loads((dest / "provenance.json").read_text())
     assert prov["config_sha256"] == {"humanoid": config_file.load(config).sha256()} and prov["wall_s"] == 16.0
+    assert prov["command"][:4] == ["python", "-m", "tools.cpu_record", "--summary"]
     row = results_tables.cpu_record_table(dest.parent).splitlines()[-1]
     # tail 5 (the default) averages both iterations: 500 steps over 20 episodes; (8 + 600 × 25 or 50 × 0.016) / 60
     assert row == "| 3 | 2 (20) | 42 → 42 (42) | – | 0 (0.0, 1) | 16.0 | 25.0 | 4–8 at 620 episodes |"

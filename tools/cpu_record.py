@@ -2,6 +2,7 @@
 
     python -m tools.cpu_record --metrics RUN/metrics.jsonl --log RUN.cpu.jsonl -- ars-dist train CONFIG --out RUN
     python -m tools.cpu_record --summary RUN.cpu.jsonl --metrics RUN/metrics.jsonl [--target 6000]
+        [--project-episodes 142600] [--publish results/NAME/seed=N]
 
 Runs the command and samples the user + system CPU time of its whole process tree (the driver, Ray's own
 daemons and its worker actors) from /proc once a second. Each time the run's metrics.jsonl gains a row it
@@ -14,7 +15,9 @@ is read while it lives: one that exits within a second of its last CPU use loses
 processes, Ray's daemons and actors, live as long as the run).
 
 Mania et al. (2018) count CPU-minutes as wall-clock × CPUs (Humanoid-v1 to 6000: a median 21 minutes on 48
-CPUs); the summary gives both this CPU time and wall × the CPUs it ran on.
+CPUs); the summary gives both this CPU time and wall × the CPUs it ran on. A run short of its target gets a
+projection (`--project-episodes`: the CPU-minutes if it reached it after that many episodes, a bracket over
+how long its episodes will be), and `--publish` writes the record with its provenance as a results folder.
 """
 
 from __future__ import annotations
@@ -146,7 +149,7 @@ def projection(rows: list[dict[str, Any]], cpu_s: float, wall_s: float, episodes
 
 
 def publish(log: Path, metrics: Path, dest: Path, target: float | None, cpus: int, project_episodes: int | None,
-            max_steps: int) -> dict[str, Any]:
+            max_steps: int, command: list[str]) -> dict[str, Any]:
     """A CPU record as a results folder, all or nothing: the run's config, metrics and newest policy, the CPU
     log, the summary and provenance (the command, the counted wall, this checkout's commit: the log does not
     say which commit each segment ran)."""
@@ -165,7 +168,7 @@ def publish(log: Path, metrics: Path, dest: Path, target: float | None, cpus: in
                 shutil.copy2(run / name, staging / name)
         shutil.copy2(log, staging / "cpu.jsonl")
         (staging / "summary.json").write_text(json.dumps(doc, indent=1) + "\n")
-        prov = provenance.collect(["python", "-m", "tools.cpu_record", *sys.argv[1:]], doc["wall_s"],
+        prov = provenance.collect(command, doc["wall_s"],
                                   {config.name: config.sha256()})
         prov["note"] = ("wall_s sums the counted iterations' wall over every segment; commit is the publishing "
                         "checkout's (cpu.jsonl does not record each segment's)")
@@ -202,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if args.summary is not None and args.publish is not None:
             publish(args.summary, args.metrics, args.publish, args.target, args.cpus, args.project_episodes,
-                    args.max_steps)
+                    args.max_steps, ["python", "-m", "tools.cpu_record", *argv])
             print(f"published {args.publish}")
             return 0
         if args.summary is not None:
