@@ -39,7 +39,8 @@ def _eval_docs() -> list[Path]:
     """Result documents that carry their own provenance block (eval --json, bench --json)."""
     return sorted(p for p in REPO.glob("results/**/*.json")
                   if p.name not in ("provenance.json", "results.json", "result.json", "ppo_training.json",
-                                     "inputs.json"))  # a run's file digests, no provenance of its own
+                                     "inputs.json",  # a run's file digests, no provenance of its own
+                                     "summary.json"))  # a CPU record's, its provenance.json beside it
 
 
 def test_the_readme_and_the_docs_have_results_blocks() -> None:
@@ -650,3 +651,28 @@ def test_the_tuned_alpha_swimmer_prose_says_what_its_files_hold() -> None:
     assert (f"ends at {mine['mean']:.0f} ± {mine['ci95']:.0f} against {theirs['mean']:.0f} ± {theirs['ci95']:.0f} "
             f"at α = 0.02 (a difference of −{-diff['mean']:.0f} ± {diff['ci95']:.0f}, Welch") in docs
     assert f"the same ten seeds reach it {k} times in {len(tuned)}" in docs
+
+
+def test_the_humanoid_prose_quotes_its_cpu_record() -> None:
+    """docs/gymnasium.md's Humanoid section quotes results/humanoid_cpu's record: how far seed 0 got, its CPU
+    time, wall × CPUs, and the projection's bracket at Mania et al.'s episodes."""
+    doc = json.loads((REPO / "results" / "humanoid_cpu" / "seed=0" / "summary.json").read_text())
+    proj, returns = doc["projection"], [p["eval_return"] for p in doc["curve"]]
+    docs = " ".join((REPO / "docs" / "gymnasium.md").read_text().split())
+    assert doc["target_iteration"] is None, "seed 0 reached 6000: the section's 'has not reached' is stale"
+    episodes = f"{proj['episodes_done']:,}".replace(",", " ")
+    assert (f"after {doc['iterations']} iterations ({episodes} episodes, "
+            f"{proj['env_steps_done'] / 1e6:.2f} million env steps, in {doc['segments']} segments") in docs
+    assert f"from {returns[0]:.0f} to {returns[-1]:.0f}, in {doc['cpu_s'] / 60:.0f} CPU-minutes" in docs
+    assert f"({doc['cpu_s']:.0f} CPU-seconds; the {doc['cpu_s_not_counted']:.0f} spent" in docs
+    assert f"that is {doc['wall_s'] * 2 / 60:.0f} minutes here" in docs
+    assert f"({doc['cpu_s'] / doc['wall_s']:.2f} CPU-seconds per wall second)" in docs
+    assert (f"at the measured {proj['cpu_ms_per_env_step']} CPU-ms per env step, between episodes as short as now "
+            f"({proj['episode_steps_now']} steps)") in docs
+    assert f"**{proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} CPU-minutes**" in docs
+    assert f"needs {proj['wall_hours_low']:.0f} to {proj['wall_hours_high']:.0f} hours of this machine" in docs
+    readme = " ".join((REPO / "README.md").read_text().split())
+    assert (f"{doc['iterations']} iterations in {doc['cpu_s'] / 60:.0f} CPU-minutes, validation return "
+            f"{returns[-1]:.0f}; at their 142 600 episodes the measured CPU per env step projects "
+            f"{proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} CPU-minutes against their 1008") in readme
+    assert proj["episodes"] == 142600

@@ -170,8 +170,8 @@ def publish(log: Path, metrics: Path, dest: Path, target: float | None, cpus: in
         (staging / "summary.json").write_text(json.dumps(doc, indent=1) + "\n")
         prov = provenance.collect(command, doc["wall_s"],
                                   {config.name: config.sha256()})
-        prov["note"] = ("wall_s sums the counted iterations' wall over every segment; commit is the publishing "
-                        "checkout's (cpu.jsonl does not record each segment's)")
+        prov["note"] = ("wall_s sums the counted iterations' wall over every segment; commit and machine are the "
+                        "publishing checkout's (cpu.jsonl does not record each segment's)")
         (staging / provenance.FILE).write_text(json.dumps(prov, indent=1) + "\n")
         _swap_in(staging, dest)
     except BaseException:
