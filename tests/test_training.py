@@ -11,6 +11,7 @@ from ars_dist.config import Config
 from ars_dist.experiments import evaluation
 from ars_dist.experiments.trainer import TrainState, train
 from ars_dist.pool.worker_pool import WorkerPool
+from ars_dist.store import provenance
 from ars_dist.store.run_files import RunDir, theta_sha256
 from ars_dist.store.snapshots import inspect
 from ars_workers.examples import toy_env
@@ -308,6 +309,8 @@ def test_an_interrupted_sweep_cell_resumes_from_its_checkpoint_to_the_uninterrup
     theta = theta_sha256(load_policy(tmp_path / "whole" / "cells" / "seed=0" / "run" / "policy.npz").theta)
     assert theta_sha256(load_policy(run / "policy.npz").theta) == theta
     assert resumed["resumed_from_iteration"] == 2 and "resumed_from_iteration" not in whole
+    # the commit that trained up to the checkpoint (this checkout's: the cut ran in this process)
+    assert resumed["resumed_from_commit"] == provenance.code_commit()["commit"] is not None
     assert resumed["controllers"] == whole["controllers"] and resumed["policy_iteration"] == 3
     assert [json.loads(line)["iteration"] for line in (run / "metrics.jsonl").open()] == [1, 2, 3]
     assert ([(p["iteration"], p["episodes"]) for p in resumed["learning_curve"]]

@@ -75,7 +75,7 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
         return _evaluate_later(pool, cell, cell_dir, result, later, controllers, baselines, lock) if later else result
     run_path = cell_dir / "run"
     cell_dir.mkdir(parents=True, exist_ok=True)
-    run, state = _resumable(run_path, cell.config)
+    run, state, resumed = _resumable(run_path, cell.config)
 
     def check(_row: dict[str, Any]) -> None:
         if stop is not None and stop.is_set():
@@ -83,7 +83,6 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
 
     check({})
     started = time.perf_counter()
-    resumed = {} if state is None else {"resumed_from_iteration": state.iteration}
     # a resumed cell's wall counts the iterations its earlier sessions ran too (their metrics rows)
     earlier_wall = 0.0 if state is None else sum(float(row.get("wall_s") or 0.0) for row in run.metrics_rows())
     state = train(cell.config, pool, run, check, state)
@@ -116,11 +115,12 @@ def run_cell(pool: WorkerPool, cell: Cell, out: Path, baselines: dict[str, Any],
     return result
 
 
-def _resumable(run_path: Path, config: Config) -> tuple[RunDir, TrainState | None]:
+def _resumable(run_path: Path, config: Config) -> tuple[RunDir, TrainState | None, dict[str, Any]]:
     """An interrupted cell's run folder and the state of its newest intact checkpoint, when that checkpoint
     was made with this cell's config and inputs: the cell continues from there (bit for bit, like
     `train --resume`), so a cell longer than a machine's session can be banked and finished later. Otherwise
-    (no checkpoint, another config) the folder is removed and the cell trains from scratch."""
+    (no checkpoint, another config) the folder is removed and the cell trains from scratch. The third value goes
+    into the cell's result: the iteration it resumed from and the commit that trained up to it."""
     if run_path.exists():
         try:
             ckpt = checkpoints.latest(run_path)
@@ -131,9 +131,11 @@ def _resumable(run_path: Path, config: Config) -> tuple[RunDir, TrainState | Non
             run = RunDir.open(run_path)
             run.remove_stale_temp_files()
             run.truncate_metrics(ckpt.iteration)
-            return run, TrainState.from_checkpoint(ckpt)
+            commit = checkpoints.written_at(ckpt)
+            return run, TrainState.from_checkpoint(ckpt), {"resumed_from_iteration": ckpt.iteration,
+                                                          **({"resumed_from_commit": commit} if commit else {})}
         shutil.rmtree(run_path)
-    return RunDir.create(run_path, config), None
+    return RunDir.create(run_path, config), None, {}
 
 
 def _evaluate_later(pool: WorkerPool, cell: Cell, cell_dir: Path, result: dict[str, Any],

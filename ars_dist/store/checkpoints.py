@@ -25,6 +25,7 @@ from ars_dist.algo.policy import stored_params_problem
 from ars_dist.algo.running_stats import RunningStats
 from ars_dist.config import Config, ConfigError, from_dict
 from ars_dist.errors import BadInput
+from ars_dist.store import provenance
 from ars_dist.store.run_files import PolicySnapshot
 
 log = logging.getLogger(__name__)
@@ -112,6 +113,8 @@ def save(run_dir: Path, ckpt: Checkpoint, keep: int) -> Path:
             "package_version": __version__,
             "best_eval": ckpt.best_eval,
             "observation_names": ckpt.observation_names,
+            # the code that trained up to here: a run resumed at a later commit can say what made its start
+            "commit": provenance.code_commit()["commit"],
         }, indent=1).encode(),
     }
     for name, data in files.items():
@@ -175,6 +178,16 @@ def load_dir(path: Path) -> Checkpoint:
         raise DamagedCheckpoint(path, f"its config is invalid ({err})") from None
     except (OSError, ValueError, KeyError, TypeError, AttributeError, zipfile.BadZipFile, EOFError) as err:
         raise DamagedCheckpoint(path, f"{type(err).__name__} {err}".strip()) from None
+
+
+def written_at(ckpt: Checkpoint) -> str | None:
+    """The commit whose code wrote this checkpoint (None for one written before checkpoints recorded it)."""
+    if ckpt.path is None:
+        return None
+    try:
+        return json.loads((ckpt.path / META_FILE).read_text()).get("commit")
+    except (OSError, ValueError, AttributeError):
+        return None
 
 
 def is_checkpoint(path: Path) -> bool:
