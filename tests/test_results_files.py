@@ -676,3 +676,24 @@ def test_the_humanoid_prose_quotes_its_cpu_record() -> None:
             f"{returns[-1]:.0f}; at their 142 600 episodes the measured CPU per env step projects "
             f"{proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} CPU-minutes against their 1008") in readme
     assert proj["episodes"] == 142600
+
+
+def test_the_ant_prose_says_what_its_sweep_holds() -> None:
+    """docs/gymnasium.md's Ant-v5 paragraph: the seeds reaching 3580, the range and median of episodes to it,
+    each seed's test return and their mean ± CI, as results/mania/ant holds them."""
+    from ars_dist.experiments import evaluation
+
+    cells = json.loads((REPO / "results" / "mania" / "ant" / "results.json").read_text())["cells"]
+    reach = [results_tables.episodes_to_threshold(c["learning_curve"], 3580) for c in cells]
+    finals = [c["controllers"]["ars"]["return"] for c in cells]
+    assert None not in reach, "a seed missed 3580: the paragraph's 'on all 5 seeds' is stale"
+    spread = evaluation.spread(finals)
+
+    def n(x: float) -> str:
+        return f"{x:,.0f}".replace(",", " ")
+    docs = " ".join((REPO / "docs" / "gymnasium.md").read_text().split())
+    assert (f"Ant-v5 reaches 3580 on all {len(cells)} seeds, at {n(min(reach))}–{n(max(reach))} episodes (median "
+            f"{n(float(np.median(reach)))}; paper: 20 800 on Ant-v1)") in docs
+    returns = ", ".join(f"{r:.0f}" for r in finals[:-1]) + f" and {finals[-1]:.0f}"
+    assert (f"on the test seeds they return {returns}, {spread['mean']:.0f} ± {spread['ci95']:.0f} over the "
+            "five") in docs
