@@ -670,11 +670,18 @@ def test_the_humanoid_prose_quotes_its_cpu_record() -> None:
     assert (f"at the measured {proj['cpu_ms_per_env_step']} CPU-ms per env step, between episodes as short as now "
             f"({proj['episode_steps_now']} steps)") in docs
     assert f"**{proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} CPU-minutes**" in docs
+    six = [p["eval_return"] for p in doc["curve"][-6:]]
+    assert (f"Its last six evaluations (iterations {doc['curve'][-6]['iteration']}–{doc['curve'][-1]['iteration']}) "
+            f"lie between {min(six):.0f} and {max(six):.0f}: at "
+            f"{100 * proj['episodes_done'] / proj['episodes']:.0f} % of Mania et al.'s 142 600 episodes it is at "
+            f"{100 * returns[-1] / 6000:.0f} % of 6000") in docs
     assert f"needs {proj['wall_hours_low']:.0f} to {proj['wall_hours_high']:.0f} hours of this machine" in docs
     readme = " ".join((REPO / "README.md").read_text().split())
-    assert (f"{doc['iterations']} iterations in {doc['cpu_s'] / 60:.0f} CPU-minutes, validation return "
-            f"{returns[-1]:.0f}; at their 142 600 episodes the measured CPU per env step projects "
-            f"{proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} CPU-minutes against their 1008") in readme
+    assert (f"{doc['iterations']} iterations ({episodes} episodes, "
+            f"{100 * proj['episodes_done'] / proj['episodes']:.0f} % of their average) in {doc['cpu_s'] / 60:.0f} "
+            f"CPU-minutes, validation return {returns[-1]:.0f}. Had it reached 6000 at their 142 600 episodes, its "
+            f"measured CPU per env step would make that {proj['cpu_minutes_low']} to {proj['cpu_minutes_high']} "
+            "CPU-minutes against their 1008; at its curve it needs more episodes, so that is a floor") in readme
     assert proj["episodes"] == 142600
 
 
