@@ -110,3 +110,24 @@ def test_a_published_record_renders_its_row(tmp_path: Path) -> None:
     row = results_tables.cpu_record_table(dest.parent).splitlines()[-1]
     # tail 5 (the default) averages both iterations: 500 steps over 20 episodes; (8 + 600 × 25 or 50 × 0.016) / 60
     assert row == "| 3 | 2 (20) | 42 → 42 (42) | – | 0 (0.0, 1) | 16.0 | 25.0 | 4–8 at 620 episodes |"
+
+
+def test_bad_projection_and_publish_flags_are_one_line_and_exit_2(tmp_path: Path,
+                                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    metrics, log = _hand_run(tmp_path)
+    base = ["--summary", str(log), "--metrics", str(metrics)]
+    dest = tmp_path / "out"
+    for argv, message in (
+            ([*base, "--project-episodes", "0"], "--project-episodes 0: must be a positive number"),
+            ([*base, "--project-episodes", "620", "--max-steps", "-1"], "--max-steps -1: must be a positive number"),
+            ([*base, "--publish", str(dest)], f"--publish: {metrics.parent / 'config.yaml'}: no such file"),
+            (["--metrics", str(metrics), "--log", str(log), "--publish", str(dest), "--", "true"],
+             "--publish and --project-episodes go with --summary, not with --log")):
+        with pytest.raises(SystemExit) as stop:
+            cpu_record.main(argv)
+        assert stop.value.code == 2 and message in capsys.readouterr().err
+    assert not dest.exists()  # nothing half-written
+    metrics.write_text('{"iteration": 1, "rollouts": 0, "decision_steps": 0, "eval_return": null}\n')
+    with pytest.raises(SystemExit) as stop:
+        cpu_record.main([*base, "--project-episodes", "620"])
+    assert stop.value.code == 2 and "no counted training steps to project from" in capsys.readouterr().err

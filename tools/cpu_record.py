@@ -136,6 +136,8 @@ def projection(rows: list[dict[str, Any]], cpu_s: float, wall_s: float, episodes
     per env step is the whole tree's (evaluations, start-up, Ray) over the training steps, so it errs high."""
     done = sum(row["rollouts"] for row in rows)
     steps = sum(row["decision_steps"] for row in rows)
+    if steps == 0:
+        raise ValueError("no counted training steps to project from")
     recent = rows[-tail:]
     length = sum(row["decision_steps"] for row in recent) / sum(row["rollouts"] for row in recent)
     per_step, left = cpu_s / steps, max(0, episodes - done)
@@ -199,8 +201,15 @@ def main(argv: list[str] | None = None) -> int:
         for flag, path in (("--summary", args.summary), ("--metrics", args.metrics)):
             if not path.is_file():
                 p.error(f"{flag} {path}: no such file")
+        if args.publish is not None and not (args.metrics.parent / "config.yaml").is_file():
+            p.error(f"--publish: {args.metrics.parent / 'config.yaml'}: no such file (the run's config)")
     elif args.log is None or not cmd:
         p.error("give --log FILE -- CMD … (or --summary FILE)")
+    elif args.publish is not None or args.project_episodes is not None:
+        p.error("--publish and --project-episodes go with --summary, not with --log")
+    for flag, value in (("--project-episodes", args.project_episodes), ("--max-steps", args.max_steps)):
+        if value is not None and value <= 0:
+            p.error(f"{flag} {value}: must be a positive number")
     log = args.summary if args.summary is not None else args.log
     try:
         if args.summary is not None and args.publish is not None:

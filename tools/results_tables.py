@@ -558,7 +558,7 @@ def cpu_record_table(folder: Path) -> str:
     theirs = ", ".join(f"{name} {minutes}" for name, minutes in CPU_MINUTES_TO_6000.items())
     lines = ["| training seed | iterations (episodes) | validation return: first → last (best) | reached target "
              "| CPU-minutes (wall h, segments) | CPU-ms per env step | steps per episode now "
-             f"| CPU-minutes to target at the paper's episodes (projection; {theirs}) |",
+             f"| CPU-minutes had it reached the target at the paper's episodes (projection; {theirs}) |",
              "|---:|---:|---|---:|---:|---:|---:|---:|"]
     for seed, doc in docs:
         returns = [p["eval_return"] for p in doc["curve"]]
